@@ -398,21 +398,8 @@ def _top_trajectories(result, gi: int, n: int = 2, spacing: float = 0.5) -> list
     """The n most probable predicted trajectories to goal gi over all maneuver hypotheses: joint
     weight p(maneuver) p(goal | maneuver) p(trajectory | goal, maneuver), macro actions and the path [m]
     every `spacing` seconds (what a replay draws)."""
-    found: dict = {}
-    for m in result.maneuvers:
-        if not m.feasible or m.probability <= 0 or gi >= len(m.goals):
-            continue
-        g = m.goals[gi]
-        for k in g.predictions:
-            w = m.probability * g.posterior * k.probability
-            traj = k.trajectory
-            if w <= 0 or len(traj) == 0:
-                continue
-            key = (len(traj), round(float(traj.x[-1]), 1), round(float(traj.y[-1]), 1), round(float(traj.t[-1]), 1))
-            weight = found[key][0] + w if key in found else w
-            found[key] = (weight, k)
     out = []
-    for weight, k in sorted(found.values(), key=lambda item: -item[0])[:n]:
+    for weight, k in result.top_predictions(gi, n):
         t = np.asarray(k.trajectory.t, dtype=float)
         idx = np.unique(np.append(np.searchsorted(t, np.arange(t[0], t[-1], spacing)).clip(0, len(t) - 1),
                                   len(t) - 1))

@@ -259,6 +259,27 @@ class RecognitionResult:
                         out.append((w, m.maneuver, g.goal, k.trajectory))
         return out
 
+    def top_predictions(self, gi: int, n: int = 2) -> list:
+        """The n most probable (joint weight, prediction) to goal gi over all maneuver hypotheses.
+
+        The weight is p(maneuver) p(goal | maneuver) p(trajectory | goal, maneuver); predictions of
+        different maneuver hypotheses that end at the same place and time are one trajectory, their
+        weights added (what explanations and the GUI draw)."""
+        found: dict = {}
+        for m in self.maneuvers:
+            if not m.feasible or m.probability <= 0 or gi >= len(m.goals):
+                continue
+            g = m.goals[gi]
+            for k in g.predictions:
+                w = m.probability * g.posterior * k.probability
+                traj = k.trajectory
+                if w <= 0 or len(traj) == 0:
+                    continue
+                key = (len(traj), round(float(traj.x[-1]), 1), round(float(traj.y[-1]), 1),
+                       round(float(traj.t[-1]), 1))
+                found[key] = (found[key][0] + w if key in found else w, k)
+        return sorted(found.values(), key=lambda item: -item[0])[:n]
+
     def map_prediction(self) -> tuple[Goal, Trajectory] | None:
         """The most probable goal and its most probable trajectory (IGP2-MAP), or None."""
         h = self.map_hypothesis()

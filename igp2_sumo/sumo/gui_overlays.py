@@ -207,31 +207,14 @@ def scene_from_report(report, colours: GoalColours, ego_plan: list | None = None
         if not getattr(result, "feasible", False):
             continue
         for gi, goal in enumerate(result.goals):
-            for rank, (w, traj) in enumerate(_top_trajectories(result, gi)):
+            for rank, (w, prediction) in enumerate(result.top_predictions(gi)):
+                traj = prediction.trajectory
                 pts = _polyline(traj.x, traj.y, traj.t)
                 if len(pts) >= 2:
                     scene.lines.append(Line(f"{vid}.{goal.name}.{rank}", pts, colours(goal.name), line_width(w)))
     if ego_plan and len(ego_plan) >= 2:
         scene.lines.append(Line("ego.plan", ego_plan, EGO_COLOUR, 0.6))
     return scene
-
-
-def _top_trajectories(result, gi: int, n: int = 2) -> list:
-    """The n most probable (joint weight, trajectory) to goal gi over all maneuver hypotheses."""
-    found: dict = {}
-    for m in result.maneuvers:
-        if not m.feasible or m.probability <= 0 or gi >= len(m.goals):
-            continue
-        g = m.goals[gi]
-        for k in g.predictions:
-            w = m.probability * g.posterior * k.probability
-            traj = k.trajectory
-            if w <= 0 or len(traj) == 0:
-                continue
-            key = (len(traj), round(float(traj.x[-1]), 1), round(float(traj.y[-1]), 1),
-                   round(float(traj.t[-1]), 1))
-            found[key] = (found.get(key, (0.0, traj))[0] + w, traj)
-    return sorted(found.values(), key=lambda item: -item[0])[:n]
 
 
 def scene_from_record(record: dict, colours: GoalColours) -> Scene:
