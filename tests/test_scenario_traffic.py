@@ -1,6 +1,7 @@
 """Scenario traffic: each config is run for real with libsumo (one subprocess per scenario,
 libsumo allows one simulation per process) with SUMO driving the ego like any car, and the
-scripted behaviour the scenario relies on is asserted. Plus the event file loader/runner.
+scripted behaviour the scenario relies on is asserted. Plus the event file loader, and the
+event runner on a real libsumo run of a small netconvert network (same subprocess).
 """
 
 from __future__ import annotations
@@ -20,7 +21,6 @@ if str(REPO) not in sys.path:
 
 from igp2_sumo.sumo.scenario_events import (  # noqa: E402
     ScenarioEvent,
-    ScenarioEventRunner,
     events_path_for_config,
     load_events,
     load_events_for_config,
@@ -102,17 +102,21 @@ class Trace:
         return [(a, b) for a, b in out if b - a >= min_len - 1e-9]
 
 
-@functools.lru_cache(maxsize=None)
-def run_scenario(name: str) -> Trace:
-    cfg = EXPERIMENTS / f"{name}.sumocfg"
+def simulate(cfg: Path) -> Trace:
+    """Run `cfg` (and the events its `<?igp2-events?>` names) in a libsumo subprocess."""
     proc = subprocess.run(
         [sys.executable, "-c", _CHILD, str(cfg), str(REPO)],
         capture_output=True, text=True, timeout=120, cwd=str(REPO),
     )
-    assert proc.returncode == 0, f"{name}: simulation failed:\n{proc.stderr[-2000:]}"
+    assert proc.returncode == 0, f"{cfg.name}: simulation failed:\n{proc.stderr[-2000:]}"
     steps = [json.loads(line) for line in proc.stdout.splitlines() if line.startswith("{")]
-    assert steps, f"{name}: no simulation steps"
+    assert steps, f"{cfg.name}: no simulation steps"
     return Trace(steps, proc.stderr)
+
+
+@functools.lru_cache(maxsize=None)
+def run_scenario(name: str) -> Trace:
+    return simulate(EXPERIMENTS / f"{name}.sumocfg")
 
 
 def _goal(name: str) -> tuple[float, float, float]:
@@ -348,69 +352,147 @@ def test_load_events_reads_all_fields(tmp_path):
         evs[0].speed = 1.0  # frozen
 
 
-class _FakeVehicle:
-    def __init__(self, sim):
-        self.sim = sim
+# --------------------------------------------------------------------------- event runner
+#
+# ScenarioEventRunner on a real libsumo run (the same subprocess as the scenarios): four
+# disconnected straight roads built by netconvert, one test vehicle each so they never meet.
 
-    def getIDList(self):
-        return tuple(self.sim.state)
+V_MAX = 13.89           # [m/s] speed limit of every road; the cars drive exactly it (speedDev 0)
+BRAKE_POS, BRAKE_TO, BRAKE_FOR = 60.0, 3.0, 4.0      # braker: slowDown on SA at pos 60
+HOLD_POS, HOLD_SPEED, RELEASE_DELAY = 40.0, 4.0, 5.0  # holder: setSpeed 4 on HA at 40, -1 5 s later
+CHANGE_AT, CHANGE_FOR = 3.0, 5.0                      # changer: changeLane to 1 at t = 3 for 5 s
+LATE_DEPART, LATE_EVENT_AT, LATE_SPEED = 6.0, 1.0, 5.0  # late: departs after its event's time
 
-    def getRoadID(self, v):
-        return self.sim.state[v][0]
+EVENT_NODES = """
+    <node id="a0" x="0" y="0"/>   <node id="a1" x="100" y="0"/> <node id="a2" x="300" y="0"/>
+    <node id="b0" x="0" y="100"/> <node id="b1" x="60" y="100"/> <node id="b2" x="360" y="100"/>
+    <node id="c0" x="0" y="200"/> <node id="c1" x="150" y="200"/> <node id="c2" x="300" y="200"/>
+    <node id="d0" x="0" y="300"/> <node id="d1" x="120" y="300"/>
+"""
+EVENT_EDGES = """
+    <edge id="SA" from="a0" to="a1" numLanes="1" speed="13.89"/>
+    <edge id="SB" from="a1" to="a2" numLanes="1" speed="13.89"/>
+    <edge id="HA" from="b0" to="b1" numLanes="1" speed="13.89"/>
+    <edge id="HB" from="b1" to="b2" numLanes="1" speed="13.89"/>
+    <edge id="LA" from="c0" to="c1" numLanes="2" speed="13.89"/>
+    <edge id="LB" from="c1" to="c2" numLanes="2" speed="13.89"/>
+    <edge id="D" from="d0" to="d1" numLanes="1" speed="13.89"/>
+"""
+EVENT_ROUTES = f"""<routes>
+    <vType id="car" length="4.5" sigma="0" speedDev="0"/>
+    <!-- keeps right eagerly, so once changeLane's duration is over SUMO moves it back -->
+    <vType id="keep_right" length="4.5" sigma="0" speedDev="0" lcKeepRight="100"/>
+    <vehicle id="braker" type="car" depart="0" departSpeed="max"><route edges="SA SB"/></vehicle>
+    <vehicle id="holder" type="car" depart="0" departSpeed="max"><route edges="HA HB"/></vehicle>
+    <vehicle id="changer" type="keep_right" depart="0" departLane="0" departSpeed="max">
+        <route edges="LA LB"/></vehicle>
+    <vehicle id="late" type="car" depart="{LATE_DEPART:g}" departSpeed="max"><route edges="D"/></vehicle>
+</routes>
+"""
+# The events for "ghost" (never in the simulation) come first: the runner must skip them
+# without asking SUMO about that vehicle (libsumo raises for an unknown id).
+EVENT_FILE = f"""<events>
+    <event id="ghost_time" vehicle="ghost" time="0" action="setSpeed" speed="5"/>
+    <event id="ghost_edge" vehicle="ghost" edge="SA" action="slowDown" speed="1" duration="1"/>
+    <event id="brake" vehicle="braker" edge="SA" pos="{BRAKE_POS:g}" action="slowDown"
+           speed="{BRAKE_TO:g}" duration="{BRAKE_FOR:g}"/>
+    <event id="hold" vehicle="holder" edge="HA" pos="{HOLD_POS:g}" action="setSpeed" speed="{HOLD_SPEED:g}"/>
+    <event id="release" vehicle="holder" edge="HA" pos="{HOLD_POS:g}" delay="{RELEASE_DELAY:g}"
+           action="setSpeed" speed="-1"/>
+    <event id="change" vehicle="changer" time="{CHANGE_AT:g}" action="changeLane" lane="1"
+           duration="{CHANGE_FOR:g}"/>
+    <event id="late" vehicle="late" time="{LATE_EVENT_AT:g}" action="setSpeed" speed="{LATE_SPEED:g}"/>
+</events>
+"""
+EVENT_END = 60.0
 
-    def getLanePosition(self, v):
-        return self.sim.state[v][1]
 
-    def __getattr__(self, name):  # slowDown, setSpeed, changeLane, setSpeedMode, ...
-        return lambda *args: self.sim.calls.append((name, *args))
-
-
-class _FakeSimulation:
-    def __init__(self, sim):
-        self.sim = sim
-
-    def getTime(self):
-        return self.sim.time
-
-
-class _FakeSim:
-    def __init__(self):
-        self.time = 0.0
-        self.state: dict[str, tuple[str, float]] = {}
-        self.calls: list[tuple] = []
-        self.vehicle = _FakeVehicle(self)
-        self.simulation = _FakeSimulation(self)
+@pytest.fixture(scope="module")
+def event_run(netconvert_plain, tmp_path_factory) -> Trace:
+    net = netconvert_plain("scenario_events", EVENT_NODES, EVENT_EDGES)
+    folder = tmp_path_factory.mktemp("scenario_events")
+    (folder / "cars.rou.xml").write_text(EVENT_ROUTES)
+    (folder / "cars.events.xml").write_text(EVENT_FILE)
+    cfg = folder / "events.sumocfg"
+    cfg.write_text(
+        '<?igp2-events href="cars.events.xml"?>\n'
+        f'<configuration><input><net-file value="{net}"/><route-files value="cars.rou.xml"/></input>'
+        f'<time><begin value="0"/><end value="{EVENT_END:g}"/><step-length value="0.1"/></time>'
+        "</configuration>\n")
+    return simulate(cfg)
 
 
-def test_runner_fires_once_on_edge_position_with_delay_and_skips_absent_vehicles():
-    events = [
-        ScenarioEvent(vehicle="V1", action="slowDown", edge="A", pos=10.0, speed=3.0, duration=2.0),
-        ScenarioEvent(vehicle="V1", action="setSpeed", edge="A", pos=10.0, delay=1.0, speed=-1.0),
-        ScenarioEvent(vehicle="V9", action="setSpeed", time=0.0, speed=5.0),
-        ScenarioEvent(vehicle="V1", action="changeLane", time=2.5, lane=0, duration=3.0),
-    ]
-    runner = ScenarioEventRunner(events)
-    sim = _FakeSim()
-    runner.step(sim)  # nobody in the simulation yet
-    assert sim.calls == []
-    sim.time, sim.state = 0.1, {"V1": ("A", 5.0)}
-    runner.step(sim)
-    assert sim.calls == []
-    sim.time, sim.state = 0.2, {"V1": ("A", 10.2)}
-    runner.step(sim)
-    assert sim.calls == [("slowDown", "V1", 3.0, 2.0)]
-    sim.time, sim.state = 1.0, {"V1": ("B", 1.0)}  # left the edge; the delayed one still fires
-    runner.step(sim)
-    assert len(sim.calls) == 1
-    sim.time = 1.2
-    runner.step(sim)
-    assert sim.calls[-1] == ("setSpeed", "V1", -1.0)
-    sim.time = 2.6
-    runner.step(sim)
-    assert sim.calls[-1] == ("changeLane", "V1", 0, 3.0)
-    for k in range(5):
-        sim.time = 3.0 + k
-        sim.state = {"V1": ("A", 20.0)}
-        runner.step(sim)
-    assert len(sim.calls) == 3, "each event fires once; V9 never appears"
-    assert not runner.done and len(runner.fired) == 3
+def fired_at(trace: Trace, name: str) -> list[float]:
+    """Times of the steps after which the runner applied event `name` (one per firing)."""
+    return [d["t"] for d in trace.steps for f in d["fired"] if f == name]
+
+
+def test_events_run_clean_and_every_car_arrives(event_run):
+    assert "Error" not in event_run.stderr, event_run.stderr
+    assert not [c for d in event_run.steps for c in d["col"]]
+    last = event_run.steps[-1]
+    assert last["veh"] == {} and last["t"] < EVENT_END - 1, "the run ends because every car arrived"
+
+
+def test_slow_down_fires_once_at_its_position_and_the_speed_ramps_to_its_target(event_run):
+    run = event_run.of("braker")
+    t0, s0 = event_run.first("braker", lambda s: s.edge == "SA" and s.pos >= BRAKE_POS)
+    assert fired_at(event_run, "brake") == [t0], "once, at the first step the car is at pos 60"
+    # cruising at the speed limit up to that position, not slowed earlier
+    assert all(abs(s.v - V_MAX) < 0.05 for t, s in run if t <= t0), [(t, s.v) for t, s in run if t <= t0]
+    # SUMO's slowDown: linear from the speed at the trigger to the target over the duration;
+    # the ramp starts with the very next step (a late firing would leave it at V_MAX)
+    ramp = [(t, s.v) for t, s in run if t0 < t <= t0 + BRAKE_FOR + 1e-6]
+    assert len(ramp) == round(BRAKE_FOR / 0.1)
+    for t, v in ramp:
+        expected = s0.v + (BRAKE_TO - s0.v) * (t - t0) / BRAKE_FOR
+        assert abs(v - expected) < 0.1, (t, v, expected)
+    assert abs(ramp[-1][1] - BRAKE_TO) < 0.05
+    # afterwards SUMO drives again (a second slowDown would hold it down or restart the ramp)
+    later = [s.v for t, s in run if t > t0 + BRAKE_FOR + 0.5]
+    assert later and max(later) > V_MAX - 0.05
+    assert event_run.first("braker", lambda s: s.edge == "SB")[0] is not None
+
+
+def test_set_speed_holds_then_delayed_minus_one_after_leaving_the_edge_hands_back_to_sumo(event_run):
+    run = event_run.of("holder")
+    t0, _ = event_run.first("holder", lambda s: s.edge == "HA" and s.pos >= HOLD_POS)
+    assert fired_at(event_run, "hold") == [t0]
+    t_release = t0 + RELEASE_DELAY
+    assert fired_at(event_run, "release") == [pytest.approx(t_release)]
+    assert all(abs(s.v - V_MAX) < 0.05 for t, s in run if t <= t0)
+    # the delayed event fires although the trigger edge is behind the car by then
+    assert event_run.at("holder", t_release).edge == "HB"
+    # setSpeed 4: SUMO brakes (at most 4.5 m/s^2, so within 2.5 s) and holds 4 m/s until the release
+    held = [(t, s.v) for t, s in run if t0 + 2.5 <= t <= t_release + 1e-6]
+    assert held and all(abs(v - HOLD_SPEED) < 0.05 for t, v in held), held
+    # setSpeed -1: SUMO's car following again, from the next step on, up to the speed limit
+    assert event_run.at("holder", round(t_release + 0.1, 2)).v > HOLD_SPEED + 0.1
+    t_free, _ = event_run.first("holder", lambda s: s.edge == "HB" and s.v > V_MAX - 0.05)
+    assert t_free is not None and t_free > t_release
+
+
+def test_change_lane_fires_at_its_time_and_keeps_the_car_on_that_lane_for_its_duration(event_run):
+    run = event_run.of("changer")
+    assert fired_at(event_run, "change") == [pytest.approx(CHANGE_AT)]
+    before = {s.lane for t, s in run if t <= CHANGE_AT + 1e-6}
+    assert before == {0}, "keeps right until the event"
+    during = [(t, s.lane) for t, s in run if CHANGE_AT < t <= CHANGE_AT + CHANGE_FOR + 1e-6]
+    assert during and all(lane == 1 for t, lane in during), during
+    # after the duration SUMO's lane choice is back (this type keeps right), so the event did not
+    # fire again
+    back = [t for t, s in run if t > CHANGE_AT and s.lane == 0]
+    assert back and CHANGE_AT + CHANGE_FOR < back[0] < CHANGE_AT + CHANGE_FOR + 3, back[:1]
+
+
+def test_events_wait_for_absent_vehicles_and_never_fire_for_one_that_never_comes(event_run):
+    assert not any("ghost" in d["veh"] for d in event_run.steps)
+    assert fired_at(event_run, "ghost_time") == [] and fired_at(event_run, "ghost_edge") == []
+    # "late" departs at t=6, after its event's time (t >= 1): the event waits for it, then fires
+    # once, at its first step in the simulation
+    run = event_run.of("late")
+    t_in, s_in = run[0]
+    assert t_in >= LATE_DEPART and s_in.v > V_MAX - 0.05
+    assert fired_at(event_run, "late") == [t_in]
+    slowed = [s.v for t, s in run if t > t_in + 3.0]
+    assert slowed and all(abs(v - LATE_SPEED) < 0.05 for v in slowed)
