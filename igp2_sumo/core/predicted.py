@@ -66,8 +66,17 @@ class PredictedAgents:
             self.length, self.width, self.lane_ids, self.weights)
 
     def window(self, k0: int, k1: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """xy (N, K, 2), heading (N, K), speed (N, K) for grid steps k0 <= k < k1."""
-        p = self.extended(k1)
+        """xy (N, K, 2), heading (N, K), speed (N, K) for grid steps k0 <= k < k1.
+
+        Windows past the end come from one longer extension kept on the object (grown by
+        doubling): every step of the constant-velocity tail depends only on its own index, so
+        they are the values `extended(k1)` would give, without rebuilding the tail per call."""
+        p = self
+        if k1 > self.steps and self.count:
+            p = getattr(self, "_tail", None)
+            if p is None or p.steps < k1:
+                p = self.extended(max(k1, 2 * (p.steps if p is not None else self.steps)))
+                object.__setattr__(self, "_tail", p)
         return p.xy[:, k0:k1], p.heading[:, k0:k1], p.speed[:, k0:k1]
 
     def without(self, agent_id: str) -> "PredictedAgents":

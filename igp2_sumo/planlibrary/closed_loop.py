@@ -122,17 +122,36 @@ def leader_line(maneuver: Maneuver) -> Polyline:
     if line is not None:
         return line
     path = maneuver.path
-    pts = np.zeros((0, 2))
-    if maneuver.lanes:
-        last = maneuver.lanes[-1]
-        chain = LaneSequence(tuple(maneuver.lanes[:-1]) + tuple(follow_lanes(last, LEADER_LOOKAHEAD)))
-        s_end, _ = chain.local_coordinates(path.points[-1])
-        if chain.length > s_end + 1.0:
-            pts = chain.points(s_end + 1.0, min(chain.length, s_end + LEADER_LOOKAHEAD))
-            pts = pts[np.linalg.norm(pts - path.points[-1], axis=1) > 0.5]
+    pts = _leader_tail(tuple(maneuver.lanes), path.points[-1]) if maneuver.lanes else np.zeros((0, 2))
     line = Polyline(np.vstack([path.points, pts])) if len(pts) else path
     maneuver._leader_line = line
     return line
+
+
+#: (lane ids, path end [m]) -> (lanes, tail points): maneuvers built from other start states along
+#: the same lanes to the same end point share the continuation of their leader lines
+_LEADER_TAILS: dict = {}
+
+
+def _leader_tail(lanes: tuple, end: np.ndarray) -> np.ndarray:
+    """Centre-line points (M, 2) [m] continuing a path that ends at `end` along `lanes` (and on
+    as a lane-follow would) for up to `LEADER_LOOKAHEAD` metres; cached on the exact inputs."""
+    key = (tuple(map(id, lanes)), float(end[0]), float(end[1]))
+    hit = _LEADER_TAILS.get(key)
+    if hit is not None and all(a is b for a, b in zip(hit[0], lanes)):
+        return hit[1]
+    last = lanes[-1]
+    chain = LaneSequence(lanes[:-1] + tuple(follow_lanes(last, LEADER_LOOKAHEAD)))
+    s_end, _ = chain.local_coordinates(end)
+    pts = np.zeros((0, 2))
+    if chain.length > s_end + 1.0:
+        pts = chain.points(s_end + 1.0, min(chain.length, s_end + LEADER_LOOKAHEAD))
+        pts = pts[np.linalg.norm(pts - end, axis=1) > 0.5]
+    pts.setflags(write=False)
+    if len(_LEADER_TAILS) > 5000:
+        _LEADER_TAILS.clear()
+    _LEADER_TAILS[key] = (lanes, pts)
+    return pts
 
 
 def _line_box(maneuver: Maneuver, margin: float) -> tuple[np.ndarray, np.ndarray]:
@@ -371,26 +390,36 @@ class MacroActionExecutor:
         `observed` (N, 5) rows of x, y, heading, speed, length of the vehicles seen right now:
         when executing for real, the car also keeps its distance to what it actually sees ahead,
         not only to where the predictions (made at the last planning step) put the others."""
+        self._observed = observed
+        return self._control_pose(state.time, float(state.position[0]), float(state.position[1]), state.heading,
+                                  state.speed, state.acceleration, state.dims, dt, state)
+
+    def _control_pose(self, t: float, x: float, y: float, heading: float, speed: float, acceleration: float,
+                      dims, dt: float, state: AgentState | None = None) -> tuple[float, float]:
+        """`control` for a pose given as floats (time [s], position [m], heading [rad], speed [m/s],
+        acceleration [m/s^2]): rollouts build an `AgentState` only when a maneuver ends and the
+        next one is built from there (`state`, when given, is that pose already)."""
         if self.done:
             return -self.params.idm.comfortable_deceleration, 0.0
-        self._observed = observed
         for _ in range(4):                     # a maneuver may end on this very state
-            result = self._control_maneuver(state, dt)
+            result = self._control_maneuver(t, x, y, heading, speed, dims.length, dt)
             if result is not None:
                 return result
+            if state is None:
+                state = AgentState(t, (x, y), heading, speed, acceleration, dims)
             self._advance(state)
             if self.done:
                 return 0.0, 0.0
         return 0.0, 0.0
 
-    def _control_maneuver(self, state: AgentState, dt: float):
+    def _control_maneuver(self, time: float, x: float, y: float, heading: float, v: float, length_ego: float,
+                          dt: float):
+        """(acceleration, steering) of the current maneuver at a pose, or None when it has ended."""
         m = self.maneuver
         tr = self.tracker
         p = self.params
-        x, y = float(state.position[0]), float(state.position[1])
-        v = state.speed
         s, _ = tr.project(x, y)
-        half = 0.5 * state.dims.length
+        half = 0.5 * length_ego
         length = tr.length
         hold_s = None
         if m.stops:
@@ -406,7 +435,7 @@ class MacroActionExecutor:
             # braking into the junction and standing there blocks the very vehicles it waits
             # for (SUMO's foes stop for a vehicle on the junction: a deadlock).
             line = length
-            if not self._committed and self._must_wait(state, line - s):
+            if not self._committed and self._must_wait(time, v, line - s):
                 braking = v * v / (2.0 * p.hard_deceleration)
                 if braking <= line + _LINE_MARGIN - s:
                     hold_s = line
@@ -421,7 +450,7 @@ class MacroActionExecutor:
         # it with that time constant lags by as much), the leader, and any hold point (stop line,
         # stopping point) as a standing virtual leader
         desired = tr.value_at(s + v * p.envelope_time, self.envelope)
-        k = self._grid(state.time)
+        k = self._grid(time)
         gap, v_lead = self.leaders.leader(k, s, half)
         if self._observed is not None and len(self._observed):
             seen_gap, seen_speed = self._observed_leader(s, half)
@@ -440,7 +469,7 @@ class MacroActionExecutor:
         la = max(p.steering.min_lookahead, p.steering.lookahead_time * v)
         tx, ty = tr.point_at(s + la)
         desired_heading = math.atan2(ty - y, tx - x)
-        err = (desired_heading - state.heading + math.pi) % (2.0 * math.pi) - math.pi
+        err = (desired_heading - heading + math.pi) % (2.0 * math.pi) - math.pi
         return acc, p.steering.gain * err
 
     def _observed_leader(self, s_ego: float, half_length: float) -> tuple[float | None, float]:
@@ -463,7 +492,8 @@ class MacroActionExecutor:
             return 0
         return max(0, int((time - others.t0) / others.dt + 0.5))
 
-    def _must_wait(self, state: AgentState, distance_to_line: float) -> bool:
+    def _must_wait(self, time: float, speed: float, distance_to_line: float) -> bool:
+        """Whether the give-way must hold at time [s], driving at speed [m/s] this far [m] before the line."""
         if self._monitor is None:
             return False
         if self._observed is not None and self._monitor.policy == CONSERVATIVE:
@@ -471,9 +501,9 @@ class MacroActionExecutor:
             # they are now, not where last planning step's constant-velocity guesses put them.
             obs = self._observed
             return self._monitor.must_wait_observed(obs[:, :2], obs[:, 3])
-        t = arrival_time(max(distance_to_line, 0.0) + self._zone_start, state.speed,
+        t = arrival_time(max(distance_to_line, 0.0) + self._zone_start, speed,
                          self.context.params.acceleration)
-        return self._monitor.must_wait(self._grid(state.time), t)
+        return self._monitor.must_wait(self._grid(time), t)
 
 
 @dataclass(frozen=True, eq=False)
@@ -505,15 +535,17 @@ def simulate_macro(macro: MacroAction, state: AgentState, context: DrivingContex
         gx, gy, gr = float(goal.point[0]), float(goal.point[1]), float(goal.radius)
     reached = False
     n = int(max_duration / dt)
-    current = state
+    dims = state.dims
+    first = state                 # the pose is `state` itself only before the first step
+    executor._observed = None
     for _ in range(n):
-        acc, steer = executor.control(current, dt)
+        acc, steer = executor._control_pose(t, float(x), float(y), h, v, a, dims, dt, first)
+        first = None
         if executor.done:
             break
         x, y, h, v, a = bicycle_step(x, y, h, v, acc, steer, dt, wheelbase, bicycle)
         t += dt
         ts.append(t), xs.append(x), ys.append(y), hs.append(h), vs.append(v), accs.append(a)
-        current = AgentState(t, (x, y), h, v, a, state.dims)
         if gx is not None:
             if (x - gx) ** 2 + (y - gy) ** 2 <= gr * gr:
                 reached = True

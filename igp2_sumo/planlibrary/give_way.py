@@ -215,6 +215,7 @@ class GiveWayMonitor:
         for row, agent in enumerate(others.ids):
             groups.setdefault(agent, []).append(row)
         self._groups = [np.array(rows) for rows in groups.values()]
+        self._any_priority = self.on_priority.any(axis=0).tolist()   # per grid step: anyone relevant at all
 
     def _relevance(self, xy: np.ndarray, speed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(in the conflict zone, oncoming on a priority lane) for vehicle positions (M, 2) [m] and
@@ -261,9 +262,9 @@ class GiveWayMonitor:
         if not self.active:
             return False
         k = min(max(k, 0), self.steps - 1)
-        relevant = self.on_priority[:, k]
-        if not relevant.any():
+        if not self._any_priority[k]:
             return False
+        relevant = self.on_priority[:, k]
         if self.policy == CONSERVATIVE:
             conflict = relevant
         else:

@@ -240,7 +240,7 @@ def follow_lane(state: AgentState, lanes: list[Lane] | tuple[Lane, ...], p: Mane
     end = chain.line.length if end_s is None else chain.to_line_s(end_s)
     if end - s0 < 1.0:
         raise ManeuverNotApplicable("lane-follow: already at the end point")
-    path, limits = offset_path(chain, state.position, end, _blend_distance(state, d0))
+    path, limits = offset_path(chain, state.position, end, _blend_distance(state, d0), start_sd=(s0, d0))
     return _build(kind, path, limits, chain.lanes, p, end_speed=end_speed,
                   description=f"follow {chain.lanes[0].edge_id} to {chain.lanes[-1].edge_id}")
 
@@ -273,7 +273,7 @@ def lane_change(state: AgentState, lane: Lane, left: bool, p: ManeuverParams) ->
     end = min(chain.line.length, s0 + length + p.lane_change_runout)   # aligned in the new lane
     if len(target_lane.successors) > 1:
         end = min(end, max(limit, s0 + length))
-    path, limits = offset_path(chain, state.position, end, length)
+    path, limits = offset_path(chain, state.position, end, length, start_sd=(s0, d0))
     kind = ManeuverKind.LANE_CHANGE_LEFT if left else ManeuverKind.LANE_CHANGE_RIGHT
     seq = LaneSequence(chain.lanes)
     end_lane, _ = seq.locate(min(s0 + length, chain.line.length) * chain.chain_length / max(chain.line.length, 1e-9))
@@ -290,7 +290,7 @@ def turn(state: AgentState, connection: Connection, p: ManeuverParams) -> Maneuv
     head = min(p.turn_exit_length, connection.to_lane.length)
     end = chain.to_line_s(chain.chain_length - connection.to_lane.length + head)
     s0, d0 = chain.line.local_coordinates(state.position)
-    path, limits = offset_path(chain, state.position, end, _blend_distance(state, d0))
+    path, limits = offset_path(chain, state.position, end, _blend_distance(state, d0), start_sd=(s0, d0))
     if connection.direction.is_left:
         kind = ManeuverKind.TURN_LEFT
     elif connection.direction.is_right:
@@ -332,7 +332,7 @@ def give_way(state: AgentState, connection: Connection, p: ManeuverParams) -> Ma
     s0, d0 = chain.line.local_coordinates(state.position)
     end = chain.to_line_s(lane.length - 0.5 * state.dims.length - GIVE_WAY_LINE_MARGIN)   # front at the entry
     if s0 < end - 0.5:
-        path, limits = offset_path(chain, state.position, end, _blend_distance(state, d0))
+        path, limits = offset_path(chain, state.position, end, _blend_distance(state, d0), start_sd=(s0, d0))
     else:
         path, limits = _tiny_path(state, lane.speed_limit)
     m = _build(ManeuverKind.GIVE_WAY, path, limits, (lane,), p, connection=connection,
@@ -353,6 +353,6 @@ def stop(state: AgentState, lanes: list[Lane], stop_s: float, p: ManeuverParams,
     if end - s0 < 0.2:
         path, limits = _tiny_path(state, chain.lanes[0].speed_limit)
     else:
-        path, limits = offset_path(chain, state.position, end, _blend_distance(state, d0))
+        path, limits = offset_path(chain, state.position, end, _blend_distance(state, d0), start_sd=(s0, d0))
     return _build(ManeuverKind.STOP, path, limits, chain.lanes, p,
                   stop_duration=p.stop_duration if duration is None else duration, description="stop")

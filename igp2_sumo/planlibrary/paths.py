@@ -251,12 +251,14 @@ def blend_weights(u: np.ndarray) -> np.ndarray:
 
 
 def offset_path(chain: SmoothedChain, start_xy: np.ndarray, s_end: float, blend: float,
-                spacing: float = PATH_SPACING) -> tuple[Polyline, np.ndarray]:
+                spacing: float = PATH_SPACING, start_sd: tuple[float, float] | None = None
+                ) -> tuple[Polyline, np.ndarray]:
     """A path from `start_xy` onto the chain's centre line up to line arc length s_end [m]: the
     start's lateral offset decays to zero over `blend` metres. Returns the path and, at each of
-    its points, the lane speed limit [m/s]."""
+    its points, the lane speed limit [m/s]. `start_sd`: `chain.line.local_coordinates(start_xy)`
+    when the caller has it already."""
     line = chain.line
-    s0, d0 = line.local_coordinates(start_xy)
+    s0, d0 = line.local_coordinates(start_xy) if start_sd is None else start_sd
     s_end = max(min(s_end, line.length), s0 + 0.05)
     n = max(2, int(np.ceil((s_end - s0) / spacing)) + 1)
     s = np.linspace(s0, s_end, n)
