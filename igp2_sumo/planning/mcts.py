@@ -102,35 +102,53 @@ class Node:
 class _SegmentEntry:
     """A simulated segment with the sample it was simulated under and the vehicles that came near it."""
 
-    __slots__ = ("choice", "segment", "tree", "k0", "k1", "relevant", "_near")
+    __slots__ = ("choice", "segment", "tree", "k0", "k1", "relevant", "_near", "_box", "collisions")
 
-    def __init__(self, choice, segment, tree, k0, k1, relevant):
+    def __init__(self, choice, segment, tree, k0, k1, relevant, box=None):
         self.choice = choice
         self.segment = segment
         self.tree = tree
         self.k0, self.k1 = k0, k1
         self.relevant = relevant
         self._near: dict = {}
+        self._box = box              # (lower-left, upper-right) [m] of the segment, widened by the radius
+        self.collisions: dict = {}   # sample -> the collision check's answer under it
 
     @classmethod
-    def build(cls, choice, segment: RolloutSegment, prediction: Prediction, params: "MCTSParams") -> "_SegmentEntry":
+    def build(cls, choice, segment: RolloutSegment, prediction: Prediction, params: "MCTSParams",
+              others=None) -> "_SegmentEntry":
+        """The entry of a fresh segment; `others` (the sampled agents of `choice`, rows in the
+        prediction's vehicle order) lets the vehicles that stay clear of the segment's bounding
+        box be told apart in one pass instead of one k-d tree query each."""
         traj = segment.trajectory
         from scipy.spatial import cKDTree
 
-        tree = cKDTree(traj.xy)
+        xy = traj.xy
+        tree = cKDTree(xy)
         k0 = max(0, int(round((traj.t[0] - prediction.t0) / prediction.dt)))
         k1 = k0 + len(traj) + int(round(params.influence_lookahead / prediction.dt))
-        entry = cls(choice, segment, tree, k0, k1, frozenset())
+        radius = params.influence_radius
+        box = (xy.min(axis=0) - radius, xy.max(axis=0) + radius)
+        entry = cls(choice, segment, tree, k0, k1, frozenset(), box)
+        if others is not None and others.count == len(choice) and others.steps:
+            window = others.xy[:, k0:k1]                      # each row: its hypothesis' xy[k0:k1]
+            inside = ((window >= box[0]) & (window <= box[1])).all(axis=-1).any(axis=-1)
+            for i, c in enumerate(choice):
+                if not inside[i]:
+                    entry._near[(i, c)] = False
         entry.relevant = frozenset(i for i, c in enumerate(choice) if entry.near(i, c, prediction, params))
         return entry
 
     def near(self, vehicle: int, hypothesis: int, prediction: Prediction, params: "MCTSParams") -> bool:
-        """Whether a vehicle's hypothesis comes within the influence radius of the segment."""
+        """Whether a vehicle's hypothesis comes within the influence radius of the segment (points
+        outside the segment's box widened by the radius are farther than that from all of it)."""
         key = (vehicle, hypothesis)
         hit = self._near.get(key)
         if hit is None:
             xy = prediction.hypotheses[vehicle][hypothesis].xy[self.k0:self.k1]
             if len(xy) == 0:
+                hit = False
+            elif self._box is not None and not ((xy >= self._box[0]) & (xy <= self._box[1])).all(axis=-1).any():
                 hit = False
             else:
                 d, _ = self.tree.query(xy, distance_upper_bound=params.influence_radius)
@@ -148,6 +166,9 @@ class _SegmentEntry:
                     and not _same_until(prediction, i, a, b, self.k1):
                 return False
         return True
+
+
+_UNCHECKED = object()
 
 
 def _same_until(prediction: Prediction, vehicle: int, a: int, b: int, k1: int) -> bool:
@@ -211,6 +232,7 @@ class MCTS:
         self._reachable: dict = {}
         self._goal_surface: dict = {}
         self._route_cost: dict = {}
+        self._rewards: dict = {}
 
     def search(self, state: AgentState, goal: Goal, base_context: DrivingContext, prediction: Prediction,
                rng: np.random.Generator, forced_followup: MacroKind | None = None,
@@ -232,6 +254,7 @@ class MCTS:
         self._root_lane = root_lane
         self._root_connection = root_connection
         self._resume = resume
+        self._rewards: dict = {}
         contexts: dict = {}
         for _ in range(p.simulations):
             agents, sample_key = prediction.sample(rng)
@@ -408,7 +431,7 @@ class MCTS:
             if entry.matches(sample_key, self._prediction, self.params):
                 if entry.segment is None:
                     return None, None
-                return entry.segment, self._collision(entry.segment.trajectory, context)
+                return entry.segment, self._entry_collision(entry, sample_key, context)
         resume = None
         if self._resume is not None and len(keys) == 1 and keys[0] == self._resume[0]:
             resume = self._resume[1]
@@ -419,8 +442,16 @@ class MCTS:
         except ManeuverNotApplicable:
             entries.append(_SegmentEntry(sample_key, None, None, 0, 0, frozenset()))
             return None, None
-        entries.append(_SegmentEntry.build(sample_key, segment, self._prediction, self.params))
-        return segment, self._collision(segment.trajectory, context)
+        entry = _SegmentEntry.build(sample_key, segment, self._prediction, self.params, context.others)
+        entries.append(entry)
+        return segment, self._entry_collision(entry, sample_key, context)
+
+    def _entry_collision(self, entry: _SegmentEntry, sample_key, context: DrivingContext) -> str | None:
+        """`_collision` of a cached segment under a sample, checked once per (segment, sample)."""
+        hit = entry.collisions.get(sample_key, _UNCHECKED)
+        if hit is _UNCHECKED:
+            hit = entry.collisions[sample_key] = self._collision(entry.segment.trajectory, context)
+        return hit
 
     def _collision(self, traj: Trajectory, context: DrivingContext) -> str | None:
         """The id of the first vehicle the ego collides with along `traj`, or None.
@@ -539,10 +570,17 @@ class MCTS:
         return gap >= closing * closing / (2.0 * self.control.idm.comfortable_deceleration) + self.control.idm.min_gap
 
     def _goal_reward(self, pieces: list[Trajectory]) -> float:
+        """Normalised reward of the concatenated pieces, once per sequence of (cached) segments."""
+        key = tuple(map(id, pieces))
+        hit = self._rewards.get(key)
+        if hit is not None and all(a is b for a, b in zip(hit[0], pieces)):
+            return hit[1]
         traj = pieces[0]
         for piece in pieces[1:]:
             traj = traj.concat(piece)
-        return reward(traj, self.reward_weights).normalised
+        value = reward(traj, self.reward_weights).normalised
+        self._rewards[key] = (tuple(pieces), value)
+        return value
 
     def _depth_reward(self, pieces: list[Trajectory], goal: Goal, context: DrivingContext) -> float:
         if self.params.depth_limit_reward != "heuristic":

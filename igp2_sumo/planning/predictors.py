@@ -79,17 +79,38 @@ class Prediction:
     def sample(self, rng: np.random.Generator) -> tuple[PredictedAgents, tuple[int, ...]]:
         """One hypothesis per vehicle drawn by weight; the indices identify the sample."""
         choice = []
-        for hyps in self.hypotheses:
-            if len(hyps) == 1:
+        for hyps, p in zip(self.hypotheses, self._probabilities()):
+            if p is None:
                 choice.append(0)
                 continue
-            w = np.array([h.weight for h in hyps], dtype=float)
-            choice.append(int(rng.choice(len(hyps), p=w / w.sum())))
+            choice.append(int(rng.choice(len(hyps), p=p)))
         return self.agents_for(tuple(choice)), tuple(choice)
 
+    def _probabilities(self) -> list:
+        """Per vehicle, its hypotheses' normalised weights (None for a single hypothesis), kept in `memo`."""
+        probabilities = self.memo.get("probabilities")
+        if probabilities is None:
+            probabilities = []
+            for hyps in self.hypotheses:
+                if len(hyps) == 1:
+                    probabilities.append(None)
+                    continue
+                w = np.array([h.weight for h in hyps], dtype=float)
+                probabilities.append(w / w.sum())
+            self.memo["probabilities"] = probabilities
+        return probabilities
+
     def agents_for(self, choice: tuple[int, ...]) -> PredictedAgents:
+        """The sampled agents of one hypothesis per vehicle (`choice`), built once per choice."""
         if not self.ids:
             return PredictedAgents.empty(self.t0, self.dt)
+        key = ("agents", choice)
+        agents = self.memo.get(key)
+        if agents is None:
+            agents = self.memo[key] = self._agents_for(choice)
+        return agents
+
+    def _agents_for(self, choice: tuple[int, ...]) -> PredictedAgents:
         rows = [self.hypotheses[i][c] for i, c in enumerate(choice)]
         return SampledAgents(self.ids, self.t0, self.dt, np.stack([h.xy for h in rows]),
                              np.stack([h.heading for h in rows]), np.stack([h.speed for h in rows]),
