@@ -24,8 +24,14 @@ def bicycle_step(x: float, y: float, heading: float, speed: float, acceleration:
     The slip angle beta = atan(tan(steer)/2) assumes the centre halfway between the axles.
     Speed never goes negative (cars do not reverse here).
     """
-    steer = max(-params.max_steer, min(params.max_steer, steer))
-    acc = max(-params.max_deceleration, min(params.max_acceleration, acceleration))
+    # clamps written out (as max(lo, min(hi, value)) picks): this runs once per rollout step
+    hi = params.max_steer
+    steer = steer if steer < hi else hi
+    steer = steer if steer > -hi else -hi
+    hi = params.max_acceleration
+    acc = acceleration if acceleration < hi else hi
+    lo = -params.max_deceleration
+    acc = acc if acc > lo else lo
     new_speed = speed + acc * dt
     if new_speed < 0.0:
         new_speed = 0.0
@@ -35,9 +41,11 @@ def bicycle_step(x: float, y: float, heading: float, speed: float, acceleration:
         acc = (new_speed - speed) / dt if dt > 0 else 0.0
     v = 0.5 * (speed + new_speed)
     beta = math.atan(0.5 * math.tan(steer))
-    heading_mid = heading + 0.5 * dt * v * 2.0 * math.sin(beta) / wheelbase
-    x += v * math.cos(heading_mid + beta) * dt
-    y += v * math.sin(heading_mid + beta) * dt
-    heading += v * 2.0 * math.sin(beta) / wheelbase * dt
+    sin_beta = math.sin(beta)
+    heading_mid = heading + 0.5 * dt * v * 2.0 * sin_beta / wheelbase
+    direction = heading_mid + beta
+    x += v * math.cos(direction) * dt
+    y += v * math.sin(direction) * dt
+    heading += v * 2.0 * sin_beta / wheelbase * dt
     heading = (heading + math.pi) % (2.0 * math.pi) - math.pi
     return x, y, heading, new_speed, acc

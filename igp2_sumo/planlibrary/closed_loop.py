@@ -320,6 +320,7 @@ class MacroActionExecutor:
         self._stand_time = 0.0
         self._committed = False
         self._observed = None
+        self._set_grid(context)
         if resume is not None:
             self.index = resume[0]
             self._start(resume[1])
@@ -354,6 +355,7 @@ class MacroActionExecutor:
 
     def _start(self, maneuver: Maneuver) -> None:
         self.maneuver = maneuver
+        self._stops, self._yields = maneuver.stops, maneuver.yields
         self.tracker = PathTracker(maneuver)
         self.envelope = maneuver.envelope.tolist()
         self.leaders = _Leaders(maneuver, self.context, self.params)
@@ -369,6 +371,7 @@ class MacroActionExecutor:
         last planning step added): the current maneuver's leaders and give-way monitor are
         rebuilt from them, and the maneuvers still to come use them."""
         self.context = context
+        self._set_grid(context)
         if self.maneuver is not None:
             self.leaders = _Leaders(self.maneuver, context, self.params)
             if self._monitor is not None:
@@ -422,13 +425,13 @@ class MacroActionExecutor:
         half = 0.5 * length_ego
         length = tr.length
         hold_s = None
-        if m.stops:
+        if self._stops:
             hold_s = length
             if s >= length - 1.5 and v < p.stop_speed:
                 self._stand_time += dt
                 if self._stand_time >= m.stop_duration:
                     return None
-        elif m.yields:
+        elif self._yields:
             # The path ends with the front bumper `_LINE_MARGIN` before the junction entry. Hold
             # there while the junction is not clear, but only while the car can still stop before
             # the entry: one that cannot (or whose front is already over it) is committed. A car
@@ -450,7 +453,7 @@ class MacroActionExecutor:
         # it with that time constant lags by as much), the leader, and any hold point (stop line,
         # stopping point) as a standing virtual leader
         desired = tr.value_at(s + v * p.envelope_time, self.envelope)
-        k = self._grid(time)
+        k = 0 if self._grid_dt is None else _grid_index(time, self._grid_t0, self._grid_dt)
         gap, v_lead = self.leaders.leader(k, s, half)
         if self._observed is not None and len(self._observed):
             seen_gap, seen_speed = self._observed_leader(s, half)
@@ -460,17 +463,21 @@ class MacroActionExecutor:
             stop_gap = hold_s - s + p.idm.min_gap - 0.3
             if gap is None or stop_gap < gap:
                 gap, v_lead = stop_gap, 0.0
-        acc = idm_acceleration(v, desired, gap, v_lead, p.idm)
+        idm = p.idm
+        acc = idm_acceleration(v, desired, gap, v_lead, idm)
         if v > desired:
             # The envelope is an upper bound: IDM's free-road term barely brakes above v0, so
             # close the excess within `envelope_time` instead.
-            acc = min(acc, max((desired - v) / p.envelope_time, -p.idm.max_deceleration))
+            acc = min(acc, max((desired - v) / p.envelope_time, -idm.max_deceleration))
         # lateral: steer to the look-ahead point
-        la = max(p.steering.min_lookahead, p.steering.lookahead_time * v)
+        steering = p.steering
+        la = steering.lookahead_time * v
+        if not la > steering.min_lookahead:        # max(min_lookahead, la), as the builtin picks
+            la = steering.min_lookahead
         tx, ty = tr.point_at(s + la)
         desired_heading = math.atan2(ty - y, tx - x)
         err = (desired_heading - heading + math.pi) % (2.0 * math.pi) - math.pi
-        return acc, p.steering.gain * err
+        return acc, steering.gain * err
 
     def _observed_leader(self, s_ego: float, half_length: float) -> tuple[float | None, float]:
         """(bumper gap [m], speed [m/s]) of the nearest observed vehicle ahead on the path."""
@@ -486,11 +493,13 @@ class MacroActionExecutor:
         i = int(np.argmin(gaps))
         return float(gaps[i]), float(obs[i, 3])
 
+    def _set_grid(self, context: DrivingContext) -> None:
+        """The others' prediction grid (t0 [s], dt [s]; dt None without predictions)."""
+        others = context.others
+        self._grid_t0, self._grid_dt = (0.0, None) if others is None else (others.t0, others.dt)
+
     def _grid(self, time: float) -> int:
-        others = self.context.others
-        if others is None:
-            return 0
-        return max(0, int((time - others.t0) / others.dt + 0.5))
+        return 0 if self._grid_dt is None else _grid_index(time, self._grid_t0, self._grid_dt)
 
     def _must_wait(self, time: float, speed: float, distance_to_line: float) -> bool:
         """Whether the give-way must hold at time [s], driving at speed [m/s] this far [m] before the line."""
@@ -504,6 +513,12 @@ class MacroActionExecutor:
         t = arrival_time(max(distance_to_line, 0.0) + self._zone_start, speed,
                          self.context.params.acceleration)
         return self._monitor.must_wait(self._grid(time), t)
+
+
+def _grid_index(time: float, t0: float, dt: float) -> int:
+    """The prediction grid step nearest to a time [s] (grid t0 + k dt, k >= 0)."""
+    k = int((time - t0) / dt + 0.5)
+    return k if k > 0 else 0
 
 
 @dataclass(frozen=True, eq=False)
@@ -528,7 +543,7 @@ def simulate_macro(macro: MacroAction, state: AgentState, context: DrivingContex
     bicycle = params.bicycle
     x, y, h, v, a = state.x, state.y, state.heading, state.speed, state.acceleration
     t = state.time
-    ts, xs, ys, hs, vs, accs = [t], [x], [y], [h], [v], [a]
+    rows = [(t, x, y, h, v, a)]
     goal_check = goal.reached_mask if goal is not None else None
     gx = gy = gr = None
     if goal is not None and hasattr(goal, "radius") and not goal.is_stopping:
@@ -539,13 +554,13 @@ def simulate_macro(macro: MacroAction, state: AgentState, context: DrivingContex
     first = state                 # the pose is `state` itself only before the first step
     executor._observed = None
     for _ in range(n):
-        acc, steer = executor._control_pose(t, float(x), float(y), h, v, a, dims, dt, first)
+        acc, steer = executor._control_pose(t, x, y, h, v, a, dims, dt, first)
         first = None
         if executor.done:
             break
         x, y, h, v, a = bicycle_step(x, y, h, v, acc, steer, dt, wheelbase, bicycle)
         t += dt
-        ts.append(t), xs.append(x), ys.append(y), hs.append(h), vs.append(v), accs.append(a)
+        rows.append((t, x, y, h, v, a))
         if gx is not None:
             if (x - gx) ** 2 + (y - gy) ** 2 <= gr * gr:
                 reached = True
@@ -553,6 +568,6 @@ def simulate_macro(macro: MacroAction, state: AgentState, context: DrivingContex
         elif goal_check is not None and goal_check(np.array([[x, y]]), np.array([v]))[0]:
             reached = True
             break
-    traj = Trajectory(np.array(ts), np.array(xs), np.array(ys), np.array(hs), np.array(vs), np.array(accs),
-                      state.dims)
-    return RolloutSegment(traj, executor.done, reached, len(ts) - 1)
+    ts, xs, ys, hs, vs, accs = np.array(rows, dtype=float).T
+    traj = Trajectory(ts, xs, ys, hs, vs, accs, state.dims)
+    return RolloutSegment(traj, executor.done, reached, len(rows) - 1)

@@ -232,6 +232,7 @@ class MCTS:
         self._reachable: dict = {}
         self._goal_surface: dict = {}
         self._route_cost: dict = {}
+        self._goal_along: dict = {}
         self._rewards: dict = {}
 
     def search(self, state: AgentState, goal: Goal, base_context: DrivingContext, prediction: Prediction,
@@ -395,15 +396,22 @@ class MCTS:
                 if len(self._route_cost) > 50000:
                     self._route_cost.clear()
                 self._route_cost[key] = cost
+            ts = self._goal_s(target, goal)
             if target is lane:
-                ts = float(target.local_coordinates(goal.point)[0])
                 if ts >= s0:
                     best = min(best, ts - s0)
                 continue
             if math.isfinite(cost):
-                best = min(best, cost - s0 + float(np.clip(target.local_coordinates(goal.point)[0], 0.0,
-                                                           target.length)))
+                best = min(best, cost - s0 + float(np.clip(ts, 0.0, target.length)))
         return best if math.isfinite(best) else goal.distance(state.position) + 1e6
+
+    def _goal_s(self, lane, goal: Goal) -> float:
+        """Distance [m] along `lane` of the goal point (its projection), once per lane and goal."""
+        key = (lane.id, float(goal.point[0]), float(goal.point[1]))
+        hit = self._goal_along.get(key)
+        if hit is None or hit[0] is not lane:
+            hit = self._goal_along[key] = (lane, float(lane.local_coordinates(goal.point)[0]))
+        return hit[1]
 
     def _select(self, node: Node) -> ActionStats:
         """UCB1; unvisited actions first, in order."""
