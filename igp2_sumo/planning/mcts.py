@@ -63,6 +63,15 @@ class ActionStats:
     colliding_with: dict = field(default_factory=dict)  # agent id -> count
     distance_to_goal: float = math.inf                  # [m] at the end of this action, first simulation
     own_collisions: int = 0                             # simulations that collided during this action itself
+    # () -> distance_to_goal, kept from the first simulation until a tie needs it (`goal_distance`)
+    pending_distance: object = field(default=None, repr=False, compare=False)
+
+    def goal_distance(self) -> float:
+        """`distance_to_goal` [m], worked out from the first simulation's end state when first asked."""
+        if self.pending_distance is not None:
+            self.distance_to_goal = self.pending_distance()
+            self.pending_distance = None
+        return self.distance_to_goal
 
 
 @dataclass
@@ -87,10 +96,12 @@ class Node:
             return None
         top = max(s.q for s in visited)
         tied = [s for s in visited if s.q >= top - 1e-9]
+        if len(tied) == 1:
+            return tied[0]
 
         def key(s: ActionStats):
             changes_lane = s.action.kind in (MacroKind.CHANGE_LEFT, MacroKind.CHANGE_RIGHT)
-            return (s.own_collisions / s.visits if changes_lane else 0.0, s.distance_to_goal)
+            return (s.own_collisions / s.visits if changes_lane else 0.0, s.goal_distance())
 
         return min(tied, key=key)
 
@@ -304,8 +315,9 @@ class MCTS:
                 outcome = "stuck"
                 break
             pieces.append(segment.trajectory)
-            if stats.distance_to_goal == math.inf:
-                stats.distance_to_goal = self._road_distance(segment.trajectory.final_state, goal, context)
+            if stats.distance_to_goal == math.inf and stats.pending_distance is None:
+                # road distances only break ties between equal Qs: worked out when one needs them
+                stats.pending_distance = self._pending_distance(segment.trajectory, goal, context)
             if collided_with is not None:
                 reward_value, outcome = p.r_collision, "collision"
                 stats.colliding_with[collided_with] = stats.colliding_with.get(collided_with, 0) + 1
@@ -363,6 +375,10 @@ class MCTS:
             hit = any(road_map.route(start, t) is not None for t in targets)
             self._reachable[key] = hit
         return hit
+
+    def _pending_distance(self, traj: Trajectory, goal: Goal, context: DrivingContext):
+        """() -> `_road_distance` from the end of `traj`."""
+        return lambda: self._road_distance(traj.final_state, goal, context)
 
     def _road_distance(self, state: AgentState, goal: Goal, context: DrivingContext) -> float:
         """How far [m] the goal is from `state` along the road network (the lane graph, a lane
