@@ -48,20 +48,24 @@ def lookahead_distance(speed: float, params: SteeringParams = SteeringParams()) 
 def idm_acceleration(speed: float, desired_speed: float, gap: float | None = None,
                      leader_speed: float = 0.0, params: IDMParams = IDMParams()) -> float:
     """IDM acceleration [m/s^2] for our speed, desired speed and optional leader gap [m] / speed [m/s]."""
+    # clamps written out as max/min would pick (this runs once per rollout step)
     a = params.max_acceleration
     if desired_speed <= 0.05:
         free = 1.0 - (speed / 0.05) ** params.delta if speed > 0.05 else 0.0
-        free = max(free, -params.max_deceleration / a)
+        lo = -params.max_deceleration / a
+        free = lo if lo > free else free
     else:
         free = 1.0 - (speed / desired_speed) ** params.delta
     interaction = 0.0
     if gap is not None:
-        s_star = params.min_gap + max(0.0, speed * params.time_headway
-                                      + speed * (speed - leader_speed)
-                                      / (2.0 * math.sqrt(a * params.comfortable_deceleration)))
-        interaction = (s_star / max(gap, 0.1)) ** 2
+        dynamic = speed * params.time_headway + speed * (speed - leader_speed) / (
+            2.0 * math.sqrt(a * params.comfortable_deceleration))
+        s_star = params.min_gap + (dynamic if dynamic > 0.0 else 0.0)
+        interaction = (s_star / (0.1 if 0.1 > gap else gap)) ** 2
     acc = a * (free - interaction)
-    return max(-params.max_deceleration, min(a, acc))
+    acc = acc if acc < a else a
+    lo = -params.max_deceleration
+    return acc if acc > lo else lo
 
 
 def anticipated_speed(speed_now_target: float, upcoming: list[tuple[float, float]],

@@ -212,6 +212,7 @@ class _Leaders:
     def __init__(self, maneuver: Maneuver, context: DrivingContext, params: ControlParams):
         self.maneuver = maneuver
         self.others = context.others
+        self._nobody = self.others is None or self.others.count == 0
         self.params = params
         self.k0 = -1
         self.k1 = -1
@@ -292,7 +293,7 @@ class _Leaders:
 
     def leader(self, k: int, s_ego: float, half_length: float) -> tuple[float | None, float]:
         """(bumper gap [m], speed [m/s]) of the nearest vehicle ahead on the path at step k."""
-        if self.others is None or self.others.count == 0:
+        if self._nobody:
             return None, 0.0
         if not (self.k0 <= k < self.k1):
             self._load(k)
