@@ -70,7 +70,10 @@ def _check_distribution(result):
         if m.feasible:
             assert math.isclose(sum(g.posterior for g in m.goals), 1.0, abs_tol=1e-9)
             for g in m.goals:
-                if g.feasible:
+                if g.feasible and not math.isfinite(g.log_likelihood):
+                    # negligible: not smoothed, no predictions (RecognitionParams.negligible_weight)
+                    assert g.posterior == 0.0 and not g.predictions and "negligible" in g.reason
+                elif g.feasible:
                     assert g.predictions, f"{g.goal.name}: feasible goal without a predicted trajectory"
                     assert math.isclose(sum(k.probability for k in g.predictions), 1.0, abs_tol=1e-9)
                     for k in g.predictions:
@@ -372,10 +375,14 @@ def test_plans_are_searched_again_when_the_situation_changes(recordings):
     after = recogniser.recognise(frame.others["V1"], frame)
     fresh = GoalRecogniser(rec.road_map, RecognitionParams.reference()).recognise(frame.others["V1"], frame)
     assert after.timings.searches > 0
+    after_params_weight = recogniser.params.negligible_weight
     for m_after, m_fresh in zip(after.maneuvers, fresh.maneuvers):
         assert m_after.maneuver is m_fresh.maneuver
         for g_after, g_fresh in zip(m_after.goals, m_fresh.goals):
-            if g_fresh.feasible:
+            if g_fresh.feasible and not g_after.predictions:
+                # not smoothed: its weight could not matter (RecognitionParams.negligible_weight)
+                assert m_fresh.probability * g_fresh.posterior < 4 * after_params_weight, g_fresh.goal.name
+            elif g_fresh.feasible:
                 # the cheapest plan (driving time) is the fresh search's
                 assert g_after.predictions[0].macro_actions == g_fresh.predictions[0].macro_actions, g_fresh.goal.name
     assert _tv(after, fresh) < 0.06
@@ -492,3 +499,30 @@ def test_piecewise_smoothing_is_close_to_smoothing_the_whole_plan_and_its_pieces
     for plan in plans:
         pieces.smooth(plan.trajectory, plan.boundaries, clock)
     assert clock.smoothings == 0 and clock.smoothings_reused >= len(plans)
+
+
+def test_goals_whose_weight_cannot_matter_are_not_smoothed_and_the_posteriors_stay(recordings):
+    """Skipping the smoothing of goals whose p(goal, maneuver) stays below negligible_weight
+    however they smooth moves no goal probability by more than that weight (S4: a stopping
+    goal, queues; S3: a roundabout with four exits), and such goals get posterior 0."""
+    import dataclasses
+
+    skipped = 0
+    for name in ("s3", "s4"):
+        rec = recordings[name]
+        default = GoalRecogniser(rec.road_map)
+        weight = default.params.negligible_weight
+        assert weight > 0
+        full = GoalRecogniser(rec.road_map, dataclasses.replace(default.params, negligible_weight=0.0))
+        for t in np.arange(0.5, 8.6, 1.0):
+            frame = frame_at(rec, float(t))
+            lazy, every = default.recognise_all(frame), full.recognise_all(frame)
+            for vid in lazy:
+                _check_distribution(lazy[vid])
+                assert _tv(lazy[vid], every[vid]) < 4 * weight, (name, t, vid)
+                for m in lazy[vid].maneuvers:
+                    for g in m.goals:
+                        if g.feasible and not math.isfinite(g.log_likelihood):
+                            skipped += 1
+                            assert g.posterior == 0.0 and not g.predictions and "negligible" in g.reason
+    assert skipped > 0

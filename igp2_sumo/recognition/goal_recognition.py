@@ -101,6 +101,9 @@ class RecognitionParams:
     replan_cost_increase: float = 1.0    #: [s] search again when a re-evaluated plan costs this much more than
                                          #: last time's minus the time since (the situation changed)
     reuse_smoothing: bool = True         #: keep smoothed plans; re-anchor a plan that changed near its start
+    negligible_weight: float = 1e-3      #: goals of a maneuver hypothesis whose p(goal, maneuver) together stays
+                                         #: below this however their plans smooth are not smoothed (posterior 0); 0: off
+    negligible_margin: float = 2.0       #: [s] what smoothing may gain over a plan's open-loop time in that bound
     reward: RewardWeights = field(default_factory=RewardWeights)
     smoother: SmootherParams = field(default_factory=SmootherParams)
     detection: DetectionParams = field(default_factory=DetectionParams)
@@ -115,7 +118,8 @@ class RecognitionParams:
     def reference(cls, **changes) -> "RecognitionParams":
         """The plain algorithm: one A* per goal, nothing kept between calls but r_hat, goal sets
         and filled gaps (what the recogniser did before the work sharing; for comparisons)."""
-        base = dict(multi_goal=False, reuse_expansions=False, reuse_plans=False, reuse_smoothing=False)
+        base = dict(multi_goal=False, reuse_expansions=False, reuse_plans=False, reuse_smoothing=False,
+                    negligible_weight=0.0)
         base.update(changes)
         return cls(**base)
 
@@ -328,8 +332,10 @@ class RecognitionResult:
                 continue
             parts = []
             for g in m.goals:
-                if g.feasible:
+                if g.feasible and math.isfinite(g.log_likelihood):
                     parts.append(f"{g.goal.name}: r_bar-r_hat={g.log_likelihood:+.2f} p={g.posterior:.2f}")
+                elif g.feasible:
+                    parts.append(f"{g.goal.name}: negligible")
             lines.append(f"  if {m.maneuver.value} (p={m.probability:.2f}): " + "; ".join(parts))
         return "\n".join(lines)
 
@@ -392,7 +398,8 @@ def _smooth(smoother: VelocitySmoother | None, traj: Trajectory, from_index: int
         out = head.concat(tail)
     if clock is not None:
         clock.stop(token)
-        clock.smoothings += 1
+        if res.n_solves > 0 or res.fallback:
+            clock.smoothings += 1         # a plan that only stands needs no IPOPT run
     return out, ("converged" if res.converged and not res.fallback else f"fallback: {res.message}")
 
 
@@ -448,15 +455,37 @@ class PiecewiseSmoother:
                 end = max(end, int(min(n - 1, np.searchsorted(arc, arc[cut + 1 + j] + self.lookahead))))
         return max(end, cut)
 
+    def _standstills(self, traj: Trajectory, arc: np.ndarray) -> np.ndarray:
+        """Per sample: whether the plan stands there (as the smoother sees a stop: a target
+        speed at or below its stop speed, or a sample at the position of the next one, later)."""
+        p = self.smoother.params
+        still = np.asarray(traj.speed) <= p.stop_speed
+        step = (np.diff(arc) <= p.same_point_tol) & (np.diff(traj.t) > 1e-9)
+        still[:-1] |= step
+        still[1:] |= step
+        return still
+
+    def _stop_ends(self, traj: Trajectory, arc: np.ndarray) -> list[int]:
+        """Sample indices where a standstill (a wait at a line, a stop) ends and the plan
+        drives on. The smoother solves the driving before and after a stop separately (a
+        stop splits its segments), so ending a piece there changes nothing in the result; but
+        the piece that ends standing needs no look-ahead, and the piece that departs starts
+        at a fixed place at rest whatever the wait lasted, so it comes back from the memo."""
+        still = self._standstills(traj, arc)
+        return [int(j) for j in np.flatnonzero(still[:-1] & ~still[1:])]
+
     def smooth(self, traj: Trajectory, bounds, clock: _Clock | None = None) -> tuple[Trajectory, str]:
         """`traj` smoothed from its second sample on (the first is the vehicle's state); `bounds`
-        are the sample indices where pieces end (`Plan.boundaries`)."""
+        are the sample indices where pieces end (`Plan.boundaries`); pieces also end where a
+        standstill ends (`_stop_ends`)."""
         n = len(traj)
         if n < 2:
             return traj, "off"
         token = clock.start("smoothing") if clock is not None else None
         arc = traj.arc_length
-        cuts = [b for b in sorted(set(int(b) for b in bounds)) if 0 < b < n - 1] + [n - 1]
+        stops = self._stop_ends(traj, arc)
+        standing = set(stops)
+        cuts = [b for b in sorted(set(int(b) for b in bounds) | standing) if 0 < b < n - 1] + [n - 1]
         t_out = np.array(traj.t, dtype=float)
         v_out = np.array(traj.speed, dtype=float)
         a_out = np.array(traj.acceleration, dtype=float)
@@ -466,7 +495,10 @@ class PiecewiseSmoother:
         kappa2 = np.square(np.asarray(traj.speed, dtype=float))
         a_max = self.smoother.params.a_max
         for cut in cuts:
-            end = n - 1 if cut == n - 1 else self._piece_end(arc, kappa2, cut, a_max)
+            if cut == n - 1 or cut in standing:
+                end = cut                 # the plan's end, or standing still: nothing ahead matters
+            else:
+                end = self._piece_end(arc, kappa2, cut, a_max)
             v0 = float(v_out[start])
             # the first piece starts at the vehicle's own speed (to 0.01 m/s: a creeping vehicle
             # repeats it), later ones at a coarser rounded one
@@ -1177,6 +1209,70 @@ class GoalRecogniser:
         now_[key] = (traj, out, traj)
         return out, status
 
+    def _goal_entry(self, kind, goal, plans, optimum, prior, agent, observed, clock, memo, carried
+                    ) -> tuple[GoalHypothesis, float]:
+        """The goal's hypothesis from its plans, each smoothed (r_bar: the best of them; the
+        predictions Boltzmann-weighted), and the largest r_bar - R(continuation) of its plans
+        (what the observed part adds to a plan's reward, for `_negligible_tail`)."""
+        p = self.params
+        bars, preds = [], []
+        shift = -math.inf
+        for plan in plans:
+            key = _fingerprint(plan.trajectory)
+            done_before = memo.get(key)
+            if done_before is None:
+                cont, status = self._smoothed_plan(kind, goal, plan, agent.state, clock, carried)
+                full = observed.concat(cont) if len(cont) > 1 else observed
+                done_before = (reward(full, p.reward), cont, reward(cont, p.reward), status)
+                memo[key] = done_before
+            r_full, cont, r_cont, status = done_before
+            bars.append(r_full)
+            preds.append((plan, cont, r_cont, status))
+            shift = max(shift, r_full.total - r_cont.total)
+        best = max(bars, key=lambda r: r.total)
+        rk = np.array([r.total for _, _, r, _ in preds]) * p.gamma
+        wk = np.exp(rk - rk.max())
+        wk = wk / wk.sum()
+        predictions = tuple(PredictedTrajectory(plan.names, cont, r.total, dict(r.elements), float(w), status)
+                            for (plan, cont, r, status), w in zip(preds, wk))
+        log_l = p.beta * (best.total - optimum.reward.total)
+        return GoalHypothesis(goal, True, float(prior), float(log_l), 0.0, optimum.reward.total,
+                              dict(optimum.reward.elements), optimum.plan, best.total, dict(best.elements),
+                              predictions), shift
+
+    def _optimistic_key(self, plans, now: float, optimum: _Optimum, prior: float) -> float:
+        """beta (-T - r_hat) + log prior, T [s] the shortest open-loop duration of the goal's
+        plans from now: the goal's log weight if its smoothed continuation cost nothing but its
+        open-loop driving time, up to what the observed part adds (`_negligible_tail`)."""
+        if prior <= 0:
+            return -math.inf
+        duration = min(float(plan.trajectory.end_time) - now for plan in plans)
+        return self.params.beta * (-duration - optimum.reward.total) + math.log(prior)
+
+    def _negligible_tail(self, keys: list[float], logs_done: list[float], offset: float, pm: float) -> bool:
+        """Whether the goals not smoothed yet (their `_optimistic_key`s) together cannot weigh
+        `negligible_weight` in p(goal, maneuver), however they would smooth.
+
+        A smoothed continuation takes at least its open-loop time (it drives below the same
+        targets), less `negligible_margin` [s] (what smoothing was seen to gain at most, ~1.2 s,
+        plus the jerk where it joins the observed part); jerk, curvature and time only add cost.
+        So r_bar <= offset - T + margin, with offset the largest r_bar - R(continuation) of the
+        goals smoothed so far (the observed part's reward), and goal j's posterior is at most
+        w_j / (w_j + sum of the smoothed goals' weights). p(maneuver) is taken as the
+        detector's `pm` (renormalised over the feasible maneuvers it is larger by the share
+        of the infeasible ones)."""
+        p = self.params
+        if p.negligible_weight <= 0 or not logs_done or not math.isfinite(offset):
+            return False
+        top = max(logs_done)
+        z = top + math.log(sum(math.exp(v - top) for v in logs_done))
+        lift = p.beta * (offset + p.negligible_margin)
+        mass = 0.0
+        for key in keys:
+            if math.isfinite(key):
+                mass += pm / (1.0 + math.exp(min(z - key - lift, 700.0)))
+        return mass < p.negligible_weight
+
     def _hypothesis(self, kind, pm, agent, lane, observed, goals, priors, reachable, optima, context, cache,
                     clock, memo, kept, used, carried, shared) -> ManeuverHypothesis:
         p = self.params
@@ -1188,42 +1284,37 @@ class GoalRecogniser:
         wanted = [i for i in range(len(goals)) if reachable[i] and optima[i] is not None and optima[i].feasible]
         found = self._plans_for(kind, done, goals, wanted, agent.state.time, context, cache, clock, kept, used,
                                 shared, lane)
-        entries = []
+        entries: dict[int, GoalHypothesis] = {}
+        feasible = []
         for i, goal in enumerate(goals):
             optimum = optima[i]
             if not reachable[i]:
-                entries.append(_infeasible_goal(goal, priors[i], "no lane path to the goal"))
-                continue
-            if optimum is None or not optimum.feasible:
-                entries.append(_infeasible_goal(goal, priors[i], optimum.reason if optimum else "no plan"))
-                continue
-            result = found[i]
-            if not result.plans:
-                entries.append(_infeasible_goal(goal, priors[i], f"no plan from now ({result.message})",
-                                                optimum))
-                continue
-            bars, preds = [], []
-            for plan in result.plans:
-                key = _fingerprint(plan.trajectory)
-                done_before = memo.get(key)
-                if done_before is None:
-                    cont, status = self._smoothed_plan(kind, goal, plan, agent.state, clock, carried)
-                    full = observed.concat(cont) if len(cont) > 1 else observed
-                    done_before = (reward(full, p.reward), cont, reward(cont, p.reward), status)
-                    memo[key] = done_before
-                r_full, cont, r_cont, status = done_before
-                bars.append(r_full)
-                preds.append((plan, cont, r_cont, status))
-            best = max(bars, key=lambda r: r.total)
-            rk = np.array([r.total for _, _, r, _ in preds]) * p.gamma
-            wk = np.exp(rk - rk.max())
-            wk = wk / wk.sum()
-            predictions = tuple(PredictedTrajectory(plan.names, cont, r.total, dict(r.elements), float(w), status)
-                                for (plan, cont, r, status), w in zip(preds, wk))
-            log_l = p.beta * (best.total - optimum.reward.total)
-            entries.append(GoalHypothesis(goal, True, float(priors[i]), float(log_l), 0.0, optimum.reward.total,
-                                          dict(optimum.reward.elements), optimum.plan, best.total,
-                                          dict(best.elements), predictions))
+                entries[i] = _infeasible_goal(goal, priors[i], "no lane path to the goal")
+            elif optimum is None or not optimum.feasible:
+                entries[i] = _infeasible_goal(goal, priors[i], optimum.reason if optimum else "no plan")
+            elif not found[i].plans:
+                entries[i] = _infeasible_goal(goal, priors[i], f"no plan from now ({found[i].message})", optimum)
+            else:
+                feasible.append(i)
+        # The goals in the order of their most optimistic weight (`_negligible_tail`); those
+        # whose weight cannot matter are not smoothed.
+        bound = {i: self._optimistic_key(found[i].plans, agent.state.time, optima[i], priors[i]) for i in feasible}
+        order = sorted(feasible, key=lambda i: -bound[i])
+        logs_done: list[float] = []
+        offset = -math.inf
+        for pos, i in enumerate(order):
+            tail = order[pos:]
+            if pos > 0 and self._negligible_tail([bound[j] for j in tail], logs_done, offset, pm):
+                for j in tail:
+                    entries[j] = _negligible_goal(goals[j], priors[j], optima[j], p.negligible_weight)
+                break
+            entry, shift = self._goal_entry(kind, goals[i], found[i].plans, optima[i], priors[i], agent, observed,
+                                            clock, memo, carried)
+            entries[i] = entry
+            offset = max(offset, shift)
+            if priors[i] > 0:
+                logs_done.append(entry.log_likelihood + math.log(priors[i]))
+        entries = [entries[i] for i in range(len(goals))]
         # Posterior over the feasible goals (log-sum-exp).
         logs = np.array([e.log_likelihood + math.log(e.prior) if e.feasible and e.prior > 0 else -math.inf
                          for e in entries])
@@ -1269,6 +1360,14 @@ def _infeasible_goal(goal: Goal, prior: float, reason: str, optimum: _Optimum | 
     return GoalHypothesis(goal, False, float(prior), -math.inf, 0.0, r_hat.total if r_hat else None,
                           dict(r_hat.elements) if r_hat else {}, optimum.plan if optimum else (), None, {}, (),
                           reason)
+
+
+def _negligible_goal(goal: Goal, prior: float, optimum: _Optimum, weight: float) -> GoalHypothesis:
+    """A feasible goal whose plans were not smoothed: even at its most optimistic its weight
+    could not reach `weight` (`GoalRecogniser._negligible_tail`); posterior 0, no predictions."""
+    r_hat = optimum.reward
+    return GoalHypothesis(goal, True, float(prior), -math.inf, 0.0, r_hat.total, dict(r_hat.elements), optimum.plan,
+                          None, {}, (), f"negligible (p(goal, maneuver) < {weight:g} at best): not smoothed")
 
 
 def _with_posterior(e: GoalHypothesis, posterior: float) -> GoalHypothesis:
