@@ -15,7 +15,7 @@ from pathlib import Path
 
 from igp2_sumo.map import RoadMap
 from igp2_sumo.map.sumo_config import read_sumocfg
-from igp2_sumo.sumo.observer import OBSERVER_POI, VAR_ARRIVED_VEHICLES_IDS, Observer
+from igp2_sumo.sumo.observer import OBSERVER_POI, Observer
 from igp2_sumo.sumo.session import SessionOptions, SumoSession
 
 
@@ -37,7 +37,7 @@ def main(config_path: str, radius: float, steps: int) -> None:
             present = "V" in sim.vehicle.getIDList()
             row = {"t": round(now, 3), "others": sorted(frame.others), "tracked": sorted(observer.tracked_ids()),
                    "context": sorted(raw), "context_vars": sorted(raw["V"]) if "V" in raw else None,
-                   "arrived": list((sim.simulation.getSubscriptionResults() or {}).get(VAR_ARRIVED_VEHICLES_IDS, ())),
+                   "arrived": list(sim.simulation.getArrivedIDList()),
                    "present": present, "v_front": list(sim.vehicle.getPosition("V")) if present else None}
             agent = frame.others.get("V")
             if agent is not None:

@@ -1,12 +1,17 @@
 """What the ego observes each step: a context subscription around it, converted to the planner frame.
 
 A context subscription (radius = observation radius [m]) returns every vehicle nearby with
-its front position, SUMO angle, speed, acceleration, lane, size and the values the
-true-maneuver reader needs. It is anchored on an invisible POI that the bridge moves to the
+what changes every step: front position, SUMO angle, speed, acceleration, lane and lateral
+speed. A vehicle's length and width are read once, when it is first seen (SUMO keeps them
+for the vehicle's life); its stop state, lane position and next link only when the
+true-maneuver reader needs them (a nearly standing vehicle). Each subscribed value costs
+about 0.25 us to read per vehicle and step (libsumo 1.28), so the subscription holds only
+what every step needs. It is anchored on an invisible POI that the bridge moves to the
 ego's commanded front bumper before each step, not on the ego itself: measured, once
 moveToXY puts the ego more than about half a lane width beyond a lane edge, SUMO takes it
 off the network (lane "") and a context subscription on the ego returns nothing at all,
-while one on a POI keeps working. The ego's own values come from a plain subscription.
+while one on a POI keeps working. The ego's own values come from the context results while
+it is on a lane and from a plain subscription otherwise.
 Conversion: heading = radians(90 - angle) wrapped to (-pi, pi]; centre = front - (length /
 2)(cos h, sin h). Histories start at first sighting; re-entering the radius after an absence
 records a gap; arrived vehicles are dropped.
@@ -21,7 +26,7 @@ import numpy as np
 from igp2_sumo.core.observation import Frame, History, ManeuverKind, ObservedAgent
 from igp2_sumo.core.state import AgentState, VehicleDims
 from igp2_sumo.map import RoadMap
-from igp2_sumo.sumo.maneuver_truth import ManeuverTruthParams, classify, next_link_reader
+from igp2_sumo.sumo.maneuver_truth import ManeuverTruthParams, SumoQueries, classify
 
 # TraCI variable ids (identical in libsumo and traci; see traci.constants).
 VAR_SPEED = 0x40
@@ -41,9 +46,8 @@ CMD_GET_VEHICLE_VARIABLE = 0xa4
 #: Id of the POI that anchors the observation (moved to the ego's front every step).
 OBSERVER_POI = "igp2.observer"
 
-#: Variables of the context subscription, in the order `VehicleSample` reads them.
-SUBSCRIBED = (VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_ACCELERATION, VAR_LANE_ID, VAR_LENGTH,
-              VAR_WIDTH, VAR_SPEED_LAT, VAR_LANEPOSITION, VAR_STOPSTATE)
+#: Variables of the context subscription and of the ego's subscription: what changes every step.
+SUBSCRIBED = (VAR_POSITION, VAR_ANGLE, VAR_SPEED, VAR_ACCELERATION, VAR_LANE_ID, VAR_SPEED_LAT)
 
 #: Reference wheelbase / length of the default car (VehicleDims), to scale other vehicles.
 _WHEELBASE_RATIO = 2.7 / 4.5
@@ -135,12 +139,13 @@ class VehicleSample:
         self._heading = None
 
     @classmethod
-    def from_results(cls, vehicle_id: str, values: dict) -> "VehicleSample":
+    def from_results(cls, vehicle_id: str, values: dict, length: float, width: float, lane_position: float = 0.0,
+                     stop_state: int = 0) -> "VehicleSample":
+        """A sample from one vehicle's subscription results (SUBSCRIBED) and its size [m]."""
         # libsumo's subscription results are already Python floats, str and int
-        get = values.get
         return cls(vehicle_id, values[VAR_POSITION][:2], values[VAR_ANGLE], values[VAR_SPEED],
-                   values[VAR_ACCELERATION], values[VAR_LANE_ID], values[VAR_LENGTH], values[VAR_WIDTH],
-                   get(VAR_SPEED_LAT, 0.0), get(VAR_LANEPOSITION, 0.0), get(VAR_STOPSTATE, 0))
+                   values[VAR_ACCELERATION], values[VAR_LANE_ID], length, width, values.get(VAR_SPEED_LAT, 0.0),
+                   lane_position, stop_state)
 
     def _values(self) -> tuple:
         return tuple(getattr(self, name) for name in self._FIELDS)
@@ -177,15 +182,19 @@ class VehicleSample:
 
 
 class _Track:
-    """Per-vehicle record: history, gaps (a tuple, as frames hand it out), last sighting."""
+    """Per-vehicle record: size (read once), history, gaps (a tuple, as frames hand it out),
+    last sighting."""
 
-    __slots__ = ("history", "gaps", "last_time", "dims")
+    __slots__ = ("length", "width", "half_length", "dims", "history", "gaps", "last_time")
 
-    def __init__(self, dims: VehicleDims):
+    def __init__(self, length: float, width: float):
+        self.length = length                # [m]
+        self.width = width                  # [m]
+        self.half_length = 0.5 * length     # [m] front bumper -> centre
+        self.dims = VehicleDims(length=length, width=width, wheelbase=_WHEELBASE_RATIO * length)
         self.history = History()
         self.gaps: tuple[int, ...] = ()
         self.last_time = -math.inf
-        self.dims = dims
 
 
 class Observer:
@@ -199,11 +208,16 @@ class Observer:
         self.radius = float(radius)
         self.truth_params = truth_params
         self.step_length = float(step_length)
+        self.queries = SumoQueries(sim, road_map)
         self._tracks: dict[str, _Track] = {}
-        self._lane_length: dict[str, float] = {}
+        self._ego_size: tuple[float, float] | None = None
+        self._results: dict[str, dict] = {}          # this step's subscription values, ego excluded
+        self._samples: dict[str, VehicleSample] | None = None
         self._signal_cache: dict[str, tuple[str, dict[str, str]]] = {}
+        self._signals_key: list = []
+        self._signals: dict[str, str] = {}
+        self._tls_positions: list[tuple[str, tuple[float, float]]] | None = None
         self.ego_sample: VehicleSample | None = None
-        self.samples: dict[str, VehicleSample] = {}
 
     def subscribe(self) -> None:
         """Create the subscriptions (after the ego was inserted)."""
@@ -212,7 +226,7 @@ class Observer:
             self.sim.poi.add(OBSERVER_POI, float(x), float(y), (0, 0, 0, 0), "igp2", 0)
         self.sim.poi.subscribeContext(OBSERVER_POI, CMD_GET_VEHICLE_VARIABLE, self.radius, list(SUBSCRIBED))
         self.sim.vehicle.subscribe(self.ego_id, list(SUBSCRIBED))
-        self.sim.simulation.subscribe([VAR_ARRIVED_VEHICLES_IDS])
+        self._ego_size = (float(self.sim.vehicle.getLength(self.ego_id)), float(self.sim.vehicle.getWidth(self.ego_id)))
 
     def move_to(self, x: float, y: float) -> None:
         """Centre the observation [m] on where the ego's front will be after the next step."""
@@ -222,43 +236,57 @@ class Observer:
         """Read this step's subscription results; False when the ego is no longer in SUMO."""
         sim = self.sim
         results = sim.poi.getContextSubscriptionResults(OBSERVER_POI) or {}
-        ego_values = sim.vehicle.getSubscriptionResults(self.ego_id) or {}
-        arrived = (sim.simulation.getSubscriptionResults() or {}).get(VAR_ARRIVED_VEHICLES_IDS, ())
+        ego_id = self.ego_id
+        # The ego is in the context results while it is on a lane (the same values as its own
+        # subscription's); reading those as well would cost as much as another vehicle.
+        ego_values = results.pop(ego_id, None) or sim.vehicle.getSubscriptionResults(ego_id)
+        arrived = sim.simulation.getArrivedIDList()
         if arrived:
             tracks = self._tracks
             for vid in arrived:
                 tracks.pop(vid, None)
-        ego_id = self.ego_id
-        make = VehicleSample.from_results
-        self.samples = {vid: make(vid, values) for vid, values in results.items() if vid != ego_id}
-        self.ego_sample = make(ego_id, ego_values) if ego_values else None
+        self._results = results
+        self._samples = None
+        if ego_values:
+            if self._ego_size is None:
+                self._ego_size = (float(sim.vehicle.getLength(ego_id)), float(sim.vehicle.getWidth(ego_id)))
+            self.ego_sample = VehicleSample.from_results(ego_id, ego_values, *self._ego_size)
+        else:
+            self.ego_sample = None
         return self.ego_sample is not None
+
+    @property
+    def samples(self) -> dict[str, VehicleSample]:
+        """This step's other vehicles as VehicleSamples (built on demand: the frame reads the
+        subscription values directly; stop state and lane position are asked from SUMO here)."""
+        if self._samples is None:
+            queries = self.queries
+            self._samples = {vid: VehicleSample.from_results(vid, values, *self._size(vid), queries.lane_position(vid),
+                                                             queries.stop_state(vid))
+                             for vid, values in self._results.items()}
+        return self._samples
+
+    def _size(self, vehicle_id: str) -> tuple[float, float]:
+        """(length, width) [m] of a vehicle, from its track or SUMO."""
+        track = self._tracks.get(vehicle_id)
+        if track is not None:
+            return track.length, track.width
+        vehicle = self.sim.vehicle
+        return float(vehicle.getLength(vehicle_id)), float(vehicle.getWidth(vehicle_id))
 
     def lane_id(self, sumo_lane_id: str) -> str | None:
         """The planner's lane id for a SUMO lane id (the same string), or None if not mapped."""
         return sumo_lane_id if sumo_lane_id in self.road_map.lanes else None
 
-    def _sumo_lane_length(self, lane_id: str) -> float:
-        length = self._lane_length.get(lane_id)
-        if length is None:
-            lane = self.road_map.lanes.get(lane_id)
-            length = lane.sumo_length if lane is not None and lane.sumo_length > 0 else None
-            if length is None:
-                length = float(self.sim.lane.getLength(lane_id))
-            self._lane_length[lane_id] = length
-        return length
-
     def true_maneuver(self, sample: VehicleSample) -> ManeuverKind:
         """The maneuver SUMO's vehicle is executing (see maneuver_truth)."""
-        lane_id = sample.lane_id
+        return self._true_maneuver(sample.vehicle_id, sample.speed, sample.lateral_speed, sample.lane_id)
+
+    def _true_maneuver(self, vehicle_id: str, speed: float, lateral_speed: float, lane_id: str) -> ManeuverKind:
         if not lane_id:
             return ManeuverKind.LANE_FOLLOW     # off the network (only happens to moved vehicles)
-        length = self._lane_length.get(lane_id)
-        if length is None:
-            length = self._sumo_lane_length(lane_id)
-        return classify(sample.speed, sample.lateral_speed, lane_id, sample.lane_position, length,
-                        sample.stop_state, self.road_map.lanes.get(lane_id),
-                        next_link_reader(self.sim, sample.vehicle_id), self.truth_params)
+        return classify(speed, lateral_speed, lane_id, self.road_map.lanes.get(lane_id), vehicle_id, self.queries,
+                        self.truth_params)
 
     def frame(self, time: float, ego_state: AgentState) -> Frame:
         """The Frame at `time` [s]: the ego's state and every vehicle in the radius."""
@@ -266,49 +294,62 @@ class Observer:
         contiguous = 1.5 * self.step_length
         tracks = self._tracks
         lanes = self.road_map.lanes
-        true_maneuver = self.true_maneuver
         make_agent = _observed_agent
-        for vid, sample in self.samples.items():
+        cos, sin = math.cos, math.sin
+        queries, truth_params, follow = self.queries, self.truth_params, ManeuverKind.LANE_FOLLOW
+        for vid, values in self._results.items():
             track = tracks.get(vid)
             if track is None:
-                track = tracks[vid] = _Track(sample.dims())
+                track = tracks[vid] = _Track(*self._size(vid))
             elif time - track.last_time > contiguous and len(track.history):
                 track.gaps = (*track.gaps, len(track.history))
-            heading = sample.heading
-            half = 0.5 * sample.length
-            front = sample.front     # centre = centre_from_front(front, heading, length), inlined
-            centre = np.array([front[0] - half * math.cos(heading), front[1] - half * math.sin(heading)])
-            state = AgentState(time, centre, heading, sample.speed, sample.acceleration, track.dims)
+            heading = heading_from_sumo(values[VAR_ANGLE])
+            half = track.half_length
+            front = values[VAR_POSITION]    # centre = centre_from_front(front, heading, length), inlined
+            centre = np.array([front[0] - half * cos(heading), front[1] - half * sin(heading)])
+            speed = values[VAR_SPEED]
+            state = AgentState(time, centre, heading, speed, values[VAR_ACCELERATION], track.dims)
             track.history.append(state)
             track.last_time = time
-            lane_id = sample.lane_id
-            others[vid] = make_agent(vid, state, lane_id if lane_id in lanes else None, track.history,
-                                     true_maneuver(sample), track.gaps)
+            lane_id = values[VAR_LANE_ID]
+            lane = lanes.get(lane_id)
+            # the true maneuver (_true_maneuver, inlined); off the network: lane following
+            maneuver = classify(speed, values.get(VAR_SPEED_LAT, 0.0), lane_id, lane, vid, queries,
+                                truth_params) if lane_id else follow
+            others[vid] = make_agent(vid, state, lane_id if lane is not None else None, track.history, maneuver,
+                                     track.gaps)
         ego_lane = self.lane_id(self.ego_sample.lane_id) if self.ego_sample is not None else None
         return _frame(time, ego_state, ego_lane, others,
                       self.signals(ego_state.position) if ego_state is not None else {})
 
     def signals(self, ego_xy) -> dict[str, str]:
         """Link states ("tls_id:link_index" -> SUMO state character) of the traffic lights whose
-        junction is within the observation radius (plus 50 m) of the ego."""
-        out: dict[str, str] = {}
+        junction is within the observation radius (plus 50 m) of the ego.
+
+        While the lights in reach and their states stay the same (seconds at a time), every
+        frame gets the same dict: treat it as read-only.
+        """
         reach = (self.radius + 50.0) ** 2
         ex, ey = ego_xy[0], ego_xy[1]
-        cache = self._signal_cache
-        for tls_id, where in self._traffic_lights():
-            if (where[0] - ex) ** 2 + (where[1] - ey) ** 2 > reach:
-                continue
-            state = self.sim.trafficlight.getRedYellowGreenState(tls_id)
-            cached = cache.get(tls_id)
-            if cached is None or cached[0] != state:
-                # a light's state string changes every few seconds: keep its link dict until then
-                cached = cache[tls_id] = (state, {f"{tls_id}:{index}": char for index, char in enumerate(state)})
-            out.update(cached[1])
-        return out
+        get_state = self.sim.trafficlight.getRedYellowGreenState
+        key = []        # tls id, state, tls id, state, ... of the lights in reach
+        for tls_id, (x, y) in self._traffic_lights():
+            if not (x - ex) ** 2 + (y - ey) ** 2 > reach:
+                key += (tls_id, get_state(tls_id))
+        if key != self._signals_key:
+            out: dict[str, str] = {}
+            cache = self._signal_cache
+            for tls_id, state in zip(key[::2], key[1::2]):
+                cached = cache.get(tls_id)
+                if cached is None or cached[0] != state:
+                    cached = cache[tls_id] = (state, {f"{tls_id}:{index}": char for index, char in enumerate(state)})
+                out.update(cached[1])
+            self._signals_key, self._signals = key, out
+        return self._signals
 
     def _traffic_lights(self) -> list[tuple[str, tuple[float, float]]]:
         """(tls id, junction position [m]) of every traffic light of the map, cached."""
-        cached = getattr(self, "_tls_positions", None)
+        cached = self._tls_positions
         if cached is None:
             cached = []
             seen = set()
