@@ -25,6 +25,14 @@ mean and max over vehicles and steps).
     python benchmarks/bench_goal_recognition.py --no-reference        # only "after"
     python benchmarks/bench_goal_recognition.py --baseline 9f305c7    # also that revision's code
     python benchmarks/bench_goal_recognition.py --profile             # pyinstrument, "after"
+    python benchmarks/bench_goal_recognition.py --live s4 town1/route_09 --baseline a48d9dd
+
+--live CONFIG...: the frames every planning step of a live igp2 run saw (experiments/CONFIG.sumocfg,
+towns cut at --live-time), recorded once in a subprocess and cached, replayed through a fresh
+recogniser with the run's recognition parameters (the towns' 50 m view region). Printed per run:
+CPU per step (median, p95), IPOPT solves per step (solver windows, counted), and with --baseline
+the same for that revision's code on the same frames and the total variation between the two
+goal distributions (max and mean over vehicles and steps).
 
 CPU time is process time (the machine may be shared; wall time is printed for the steps too).
 """
@@ -250,6 +258,123 @@ def run(names, args) -> None:
         print(profiler.output_text(unicode=False, color=False))
 
 
+# -- live igp2 frames -----------------------------------------------------------------------------
+_RECORD_LIVE = r"""
+import pickle, sys
+from igp2_sumo.experiments.run import run_episode
+from igp2_sumo.planning import make_ego_agent
+config, out, max_time, run_dir = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
+frames, setup = [], {}
+def factory(*args, **kwargs):
+    agent = make_ego_agent(*args, **kwargs)
+    setup.update(net=str(agent.road_map.source), params=agent.recogniser.params,
+                 maneuver_params=agent.recogniser.maneuver_params)
+    replan = agent.replan
+    def recording(frame):
+        frames.append(frame)
+        return replan(frame)
+    agent.replan = recording
+    return agent
+run_episode(config, planner="igp2", out_dir=run_dir, max_time=None if max_time == "none" else float(max_time),
+            agent_factory=factory, explanations=False)
+with open(out, "wb") as handle:
+    pickle.dump(dict(setup, frames=frames), handle)
+"""
+
+_REPLAY = r"""
+import json, pickle, sys, time
+sys.path.insert(0, sys.argv[1])
+from igp2_sumo.map import RoadMap
+from igp2_sumo.planlibrary.velocity_smoother import VelocitySmoother
+from igp2_sumo.recognition import GoalRecogniser
+with open(sys.argv[2], "rb") as handle:
+    data = pickle.load(handle)
+windows = [0]
+solve_window = VelocitySmoother._solve_window
+def counted(self, *args, **kwargs):
+    windows[0] += 1
+    return solve_window(self, *args, **kwargs)
+VelocitySmoother._solve_window = counted
+road_map = RoadMap.from_sumo(data["net"])
+recogniser = GoalRecogniser(road_map, data["params"], data["maneuver_params"])
+steps = []
+for frame in data["frames"]:
+    windows[0] = 0
+    started = time.process_time()
+    results = recogniser.recognise_all(frame, road_map)
+    cpu = time.process_time() - started
+    steps.append({"cpu": cpu, "ipopt": windows[0],
+                  "probs": {a: {f"{g.name}|{g.key()}": p for g, p in zip(r.goals, r.probabilities)}
+                            for a, r in results.items()}})
+print(json.dumps(steps))
+"""
+
+
+def live_frames(config: str, max_time: str, cache_dir: Path) -> Path:
+    """The pickled frames (and recognition setup) of a live igp2 run of `config`, recorded once."""
+    path = REPO / "experiments" / f"{config}.sumocfg"
+    digest = hashlib.sha1(path.read_bytes() + f"{max_time}:{_RECORD_LIVE}".encode()).hexdigest()[:12]
+    out = cache_dir / f"live-{config.replace('/', '-')}-{digest}.pkl"
+    if not out.exists():
+        cache_dir.mkdir(parents=True, exist_ok=True)
+        print(f"recording the frames of a live igp2 run of {config} ...", flush=True)
+        subprocess.run([sys.executable, "-c", _RECORD_LIVE, str(path), str(out), max_time,
+                        str(cache_dir / f"live-{config.replace('/', '-')}-run")], cwd=REPO, check=True,
+                       capture_output=True, text=True)
+    return out
+
+
+def replay(tree: Path, frames: Path) -> list[dict]:
+    """Per step: CPU [s], IPOPT solves and goal probabilities of the recogniser in `tree`."""
+    import json
+
+    out = subprocess.run([sys.executable, "-c", _REPLAY, str(tree), str(frames)], cwd=tree, check=True,
+                         capture_output=True, text=True).stdout
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def _tv_steps(a: list[dict], b: list[dict]) -> list[float]:
+    out = []
+    for sa, sb in zip(a, b):
+        for vid, pa in sa["probs"].items():
+            pb = sb["probs"].get(vid)
+            if pb is not None:
+                out.append(0.5 * sum(abs(pa.get(k, 0.0) - pb.get(k, 0.0)) for k in set(pa) | set(pb)))
+    return out
+
+
+def run_live(configs, args) -> None:
+    import shutil
+    import tempfile
+
+    cache_dir = default_cache_dir()
+    print("CPU time per planning step [ms] (one recognise_all over a live igp2 run's frames), IPOPT solves per step")
+    print(f"{'run':16} {'code':10} {'steps':>5} | {'median':>7} {'p95':>7} {'total':>8} | {'IPOPT med':>9} {'total':>6} | "
+          f"{'TV mean':>7} {'TV max':>6}")
+    with tempfile.TemporaryDirectory(prefix="igp2-live-") as tmp:
+        trees = {"now": REPO}
+        if args.baseline:
+            tree = Path(tmp) / "baseline"
+            tree.mkdir()
+            archive = subprocess.run(["git", "archive", args.baseline], cwd=REPO, check=True,
+                                     capture_output=True).stdout
+            subprocess.run(["tar", "-x", "-C", str(tree)], input=archive, check=True)
+            trees = {f"@{args.baseline[:8]}": tree, "now": REPO}
+        for config in configs:
+            frames = live_frames(config, "none" if config in SCENARIOS else str(args.live_time), cache_dir)
+            results = {}
+            for label, tree in trees.items():
+                results[label] = steps = replay(tree, frames)
+                cpu = [s["cpu"] for s in steps]
+                ipopt = [s["ipopt"] for s in steps]
+                tvs = _tv_steps(results[next(iter(trees))], steps) if label != next(iter(trees)) else []
+                agree = f"{np.mean(tvs):7.4f} {max(tvs):6.3f}" if tvs else f"{'':7} {'':6}"
+                print(f"{config:16} {label:10} {len(steps):5d} | {statistics.median(cpu) * 1e3:7.0f} "
+                      f"{np.percentile(cpu, 95) * 1e3:7.0f} {sum(cpu) * 1e3:8.0f} | {statistics.median(ipopt):9.1f} "
+                      f"{sum(ipopt):6d} | {agree}", flush=True)
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenarios", nargs="+", default=list(SCENARIOS) + list(TOWNS),
@@ -263,8 +388,14 @@ def main() -> None:
                         help="also time the recogniser of this git revision on the same frames (in a subprocess, "
                              "after the others: CPU time per step only)")
     parser.add_argument("--profile", action="store_true", help="pyinstrument over the current recogniser's steps")
+    parser.add_argument("--live", nargs="+", metavar="CONFIG", default=None,
+                        help="replay the frames of live igp2 runs instead (s1..s4, town1/route_09, ...)")
+    parser.add_argument("--live-time", type=float, default=90.0, help="--live towns: simulated seconds (default 90)")
     args = parser.parse_args()
-    run(args.scenarios, args)
+    if args.live:
+        run_live(args.live, args)
+    else:
+        run(args.scenarios, args)
 
 
 if __name__ == "__main__":
