@@ -4,11 +4,17 @@ Each scenario is first run once under the chosen planner in its own process (lib
 one simulation per process); every planning step's frame and predictions are pickled. The
 search is then re-run on those inputs, so only MCTS is timed, side by side for all scenarios
 in one process. Usage: python benchmarks/bench_mcts.py [--planner igp2] [--repeats 3]
+
+The digest column hashes every search's root statistics (Q to the last bit, visits,
+outcomes, sampled goals) and plan: a pure speed change must leave it as it was (run this
+script with PYTHONPATH pointing at the old and the new code to compare).
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
+import json
 import pickle
 import statistics
 import subprocess
@@ -49,7 +55,9 @@ def record(scenario: str, planner: str, out: Path) -> None:
     out.write_bytes(pickle.dumps(captured))
 
 
-def time_searches(path: Path, repeats: int, reuse: bool = True) -> list[float]:
+def time_searches(path: Path, repeats: int, reuse: bool = True) -> tuple[list[float], str]:
+    """Wall times [s] of every search (each planning step `repeats` times) and a digest of the
+    first repeat's root statistics and plans."""
     import numpy as np
 
     from igp2_sumo.map import RoadMap
@@ -71,16 +79,26 @@ def time_searches(path: Path, repeats: int, reuse: bool = True) -> list[float]:
     params = PlannerParams()
     params = replace(params, mcts=replace(params.mcts, reuse_segments=reuse))
     times = []
+    digest = hashlib.sha1()
     for frame, prediction in captured:
-        for _ in range(repeats):
+        for repeat in range(repeats):
             mcts = MCTS(params.mcts, params.control, params.reward)
             context = DrivingContext(road_map, params.maneuvers, None, prediction.give_way_policy,
                                      dict(frame.signals), goal,
                                      horizon_steps=int(params.agent.prediction_horizon / params.mcts.dt) + 1)
             started = time.perf_counter()
-            mcts.search(frame.ego, goal, context, prediction, np.random.default_rng(0))
+            result = mcts.search(frame.ego, goal, context, prediction, np.random.default_rng(0))
             times.append(time.perf_counter() - started)
-    return times
+            if repeat == 0:
+                digest.update(_fingerprint(result).encode())
+    return times, digest.hexdigest()[:12]
+
+
+def _fingerprint(result) -> str:
+    """A search's root statistics and plan as text, floats to the last bit."""
+    root = [{k: (float(v).hex() if isinstance(v, float) else v) for k, v in row.items()}
+            for row in result.root_summary()]
+    return json.dumps({"root": root, "plan": [a.name for a in result.plan]}, sort_keys=True)
 
 
 def main() -> int:
@@ -103,13 +121,13 @@ def main() -> int:
         print(f"MCTS call ({args.planner} predictions, K=30, d_max=5), {args.repeats} repeats per planning step;")
         print("'no reuse' re-simulates every segment whose sample differs in any vehicle")
         print(f"{'scenario':8} {'steps':>5} {'median [ms]':>12} {'max [ms]':>10} {'median/1s':>10} "
-              f"{'no reuse [ms]':>14} {'speed-up':>9}")
+              f"{'no reuse [ms]':>14} {'speed-up':>9} {'digest':>13}")
         for scenario, path in files.items():
-            times = time_searches(path, args.repeats)
-            plain = time_searches(path, args.repeats, reuse=False)
+            times, digest = time_searches(path, args.repeats)
+            plain, _ = time_searches(path, args.repeats, reuse=False)
             med, med_plain = statistics.median(times), statistics.median(plain)
             print(f"{scenario:8} {len(times) // args.repeats:5d} {med * 1000:12.1f} {max(times) * 1000:10.1f} "
-                  f"{med / BUDGET:10.3f} {med_plain * 1000:14.1f} {med_plain / med:9.2f}")
+                  f"{med / BUDGET:10.3f} {med_plain * 1000:14.1f} {med_plain / med:9.2f} {digest:>13}")
     return 0
 
 
