@@ -57,6 +57,7 @@ def main(config_path: str, radius: float, steps: int) -> None:
         ego_left = observer.ego_sample is None
         observer.move_to(3.0, 4.0)
         print(json.dumps({"end": {"t": round(session.state_time(), 3), "ego_left": ego_left,
+                                  "ego_arrived": observer.ego_arrived,
                                   "ego_in_sumo": "ego" in sim.vehicle.getIDList(),
                                   "poi": list(sim.poi.getPosition(OBSERVER_POI)),
                                   "tracked": sorted(observer.tracked_ids())}}))

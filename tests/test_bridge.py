@@ -73,6 +73,11 @@ def cases(netconvert_plain, tmp_path_factory):
     folder = tmp_path_factory.mktemp("bridge_cases")
     late = FOLLOW.replace('<vehicle id="ego" type="ego_car" depart="0"', '<vehicle id="ego" type="ego_car" depart="2"')
     configs = {"late": write_case(folder, "late", net, late, end=5.0)}
+    # A scenario event removes the ego through the API (SUMO's clock at 1 s).
+    (folder / "remove.events.xml").write_text('<events><event vehicle="ego" time="1.0" action="remove"/></events>\n')
+    removing = write_case(folder, "remove", net, FOLLOW)
+    removing.write_text('<?igp2-events href="remove.events.xml"?>\n' + removing.read_text())
+    configs["remove"] = removing
     return configs | {name: write_case(folder, name, net, xml)
                       for name, xml in (("turn", TURN), ("follow", FOLLOW), ("crash", CRASH), ("instances", INSTANCES),
                               ("reroute", TURN.replace('<route edges="WC CN"/>', '<route edges="WC CE"/>', 1)))}
@@ -95,6 +100,7 @@ def episodes(cases, tmp_path_factory):
         "raise": ([cases["turn"], "--max-time", 30], {"BRIDGE_AGENT_RAISE_AT": "1.0"}),
         "stuck": ([cases["turn"], "--max-time", 30], {"BRIDGE_AGENT_STUCK_AT": "1.0"}),
         "offroad": ([cases["follow"], "--max-time", 20], {"BRIDGE_AGENT_DRIFT": "-2.0"}),
+        "remove": ([cases["remove"], "--max-time", 20], {}),
     }
     with ThreadPoolExecutor(PARALLEL) as pool:
         futures = {name: pool.submit(run_cli, args, root / name, env) for name, (args, env) in specs.items()}
@@ -210,6 +216,24 @@ def test_failures_of_the_agent_and_off_road(episodes):
     # Drifting right at 2 m/s from the lane centre: off the road (1.6 m + 1 m margin) after
     # ~1.3 s, then 1 s of grace.
     assert 2.0 < off.summary["driving_time_s"] < 2.8
+
+
+def test_an_ego_removed_from_the_simulation_ends_the_run_with_a_reason(episodes):
+    # (An ego that SUMO lets arrive is tested with the observer: tests/test_maneuver_truth.py.)
+    # A scenario event removes the ego through the API when SUMO's clock reads 1 s (after the
+    # step to the state at t = 0.9 s): the run ends there, without a SUMO error, and its
+    # outputs are complete.
+    removed = episodes["remove"]
+    assert removed.returncode == 1, removed.stderr
+    s = removed.summary
+    assert s["outcome"] == "error"
+    assert s["failure_reason"] == ("the ego 'ego' left the simulation at t=0.90 s: it was removed through SUMO's API "
+                                   "(a run hook or a scenario event) before the next step")
+    assert s["events_fired"] == ["ego remove() at t>=1"]
+    assert s["driving_time_s"] == pytest.approx(0.9) and s["steps"] == 9
+    assert list(removed.steps["time"])[-1] == pytest.approx(0.9)
+    assert removed.fcd().time.max() == pytest.approx(0.9)
+    assert "not known" not in (removed.out / "run.log").read_text()
 
 
 # -- random instances -----------------------------------------------------------------------

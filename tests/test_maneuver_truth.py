@@ -231,4 +231,5 @@ def test_observer_histories_gaps_and_arrivals(ring_run):
     assert rows[-2]["tracked"] == ["V"]
     # Later the ego leaves too: read() says so; the observation POI moves where it is told.
     assert end["ego_left"] is True and end["ego_in_sumo"] is False
+    assert end["ego_arrived"] is True       # SUMO reported it arrived (the run names that as the reason)
     assert end["t"] > 30.0 and end["poi"] == pytest.approx([3.0, 4.0]) and end["tracked"] == []

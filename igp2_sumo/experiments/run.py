@@ -6,6 +6,12 @@ every step: scenario events, Frame, `agent.step(frame, dt)`, ego command, `simul
 end checks (goal, collision, off road, stuck, time limit). Bad input raises RunInputError
 (one line); anything that goes wrong once the run has started ends it with outcome "error",
 and summary.json is written in every case where the output folder exists.
+
+An ego that leaves the simulation before the run ends (SUMO let it arrive at the end of its
+SUMO route, or it was removed through SUMO's API by a run hook or a `remove` scenario event)
+ends the run with outcome "error" and a reason naming the vehicle and the time, e.g. "the ego
+'ego' left the simulation at t=3.00 s: it was removed through SUMO's API ...": the episode
+cannot be judged (neither reached nor failed by the planner), as with any other broken run.
 """
 
 from __future__ import annotations
@@ -364,9 +370,17 @@ def _drive(session: SumoSession, road_map: RoadMap, scenario, params: RunParamet
             if cmd.stuck_reason:
                 progress.end("stuck", f"agent: {cmd.stuck_reason}")
                 return
-            observer.move_to(*controller.command(cmd, now))
-            t0 = time.perf_counter()
-            session.step()
+            try:
+                observer.move_to(*controller.command(cmd, now))
+                t0 = time.perf_counter()
+                session.step()
+            except (SumoError, *session.exceptions):
+                if controller.inserted():
+                    raise
+                # removed between steps: SUMO then refuses the ego's next command (or step)
+                progress.end("error", _ego_left(ego_id, now, "it was removed through SUMO's API (a run hook or a "
+                                                            "scenario event) before the next step"))
+                return
             progress.t_sumo += time.perf_counter() - t0
             progress.steps += 1
             now = session.state_time()
@@ -381,7 +395,8 @@ def _drive(session: SumoSession, road_map: RoadMap, scenario, params: RunParamet
             if step_hooks:
                 hooks.on_step(now, cmd)
             if not present:
-                progress.end("error", f"the ego left the simulation at t={now:.2f} s (SUMO removed it)")
+                progress.end("error", _ego_left(ego_id, now, "SUMO let it arrive at the end of its SUMO route"
+                                                if observer.ego_arrived else "SUMO removed it"))
                 return
             collisions = _collisions_with(sim, ego_id, now)
             if collisions:
@@ -427,6 +442,11 @@ def _drive(session: SumoSession, road_map: RoadMap, scenario, params: RunParamet
     finally:
         progress.t_loop = time.perf_counter() - loop_start
         progress.loop_sim_time = now - sim_start
+
+
+def _ego_left(ego_id: str, now: float, how: str) -> str:
+    """The failure reason of a run whose ego left the simulation at `now` [s] before the end."""
+    return f"the ego {ego_id!r} left the simulation at t={now:.2f} s: {how}"
 
 
 def _goal_nearness(goal) -> Callable[[Any], bool]:

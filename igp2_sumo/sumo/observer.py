@@ -218,6 +218,8 @@ class Observer:
         self._signals: dict[str, str] = {}
         self._tls_positions: list[tuple[str, tuple[float, float]]] | None = None
         self.ego_sample: VehicleSample | None = None
+        #: Whether SUMO reported the ego as arrived (the end of its SUMO route) in the last read.
+        self.ego_arrived = False
 
     def subscribe(self) -> None:
         """Create the subscriptions (after the ego was inserted)."""
@@ -245,6 +247,7 @@ class Observer:
             tracks = self._tracks
             for vid in arrived:
                 tracks.pop(vid, None)
+            self.ego_arrived = ego_id in arrived
         self._results = results
         self._samples = None
         if ego_values:

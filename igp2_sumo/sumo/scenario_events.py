@@ -31,6 +31,9 @@ Each ``<event>`` fires at most once. Attributes:
     ``changeLane``      ``lane`` (index), ``duration`` (s) -> ``vehicle.changeLane``
     ``setSpeedMode``    ``mode`` (int bit set) -> ``vehicle.setSpeedMode``
     ``setLaneChangeMode`` ``mode`` (int bit set) -> ``vehicle.setLaneChangeMode``
+    ``remove``          (no parameters) -> ``vehicle.remove``: the vehicle leaves the
+                        simulation (for the ego this ends the run with outcome "error",
+                        see igp2_sumo.experiments.run)
 
 How a SUMO configuration names its event file: an XML processing instruction before the
 root element, ``<?igp2-events href="../routes/s3_irrational.events.xml"?>``, with ``href``
@@ -67,6 +70,7 @@ ACTIONS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "changeLane": (("lane", "duration"), ()),
     "setSpeedMode": (("mode",), ()),
     "setLaneChangeMode": (("mode",), ()),
+    "remove": ((), ()),
 }
 
 _TRIGGER_ATTRS = ("vehicle", "edge", "pos", "time", "delay", "action", "id")
@@ -309,5 +313,7 @@ class ScenarioEventRunner:
             veh.setSpeedMode(ev.vehicle, ev.mode)
         elif ev.action == "setLaneChangeMode":
             veh.setLaneChangeMode(ev.vehicle, ev.mode)
+        elif ev.action == "remove":
+            veh.remove(ev.vehicle)
         else:  # pragma: no cover - load_events validates actions
             raise ValueError(f"unknown scenario event action {ev.action!r}")
