@@ -15,7 +15,7 @@ class Polyline:
     """An immutable polyline of (N, 2) points [m] with vectorised projection."""
 
     __slots__ = ("points", "s", "length", "_seg_start", "_seg_vec", "_seg_len", "_seg_dir",
-                 "_seg_heading")
+                 "_seg_heading", "_box")
 
     def __init__(self, points: np.ndarray):
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
@@ -95,6 +95,18 @@ class Polyline:
         segment = int(np.searchsorted(self.s, min(max(s, 0.0), self.length), side="right")) - 1
         heading = float(self._seg_heading[min(max(segment, 0), last)])
         return s, d, dist, heading
+
+    def box_distance(self, xy) -> float:
+        """Distance [m] from a point to the bounding box of the line's points: a lower bound of
+        its distance to the line (cheap, for skipping lines that cannot be the nearest)."""
+        box = getattr(self, "_box", None)
+        if box is None:
+            lo, hi = self.points.min(axis=0), self.points.max(axis=0)
+            box = self._box = (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
+        x, y = float(xy[0]), float(xy[1])
+        dx = box[0] - x if x < box[0] else (x - box[2] if x > box[2] else 0.0)
+        dy = box[1] - y if y < box[1] else (y - box[3] if y > box[3] else 0.0)
+        return (dx * dx + dy * dy) ** 0.5
 
     def local_coordinates(self, xy) -> tuple[np.ndarray | float, np.ndarray | float]:
         """(s, d) of a point or an (M, 2) array of points [m]."""

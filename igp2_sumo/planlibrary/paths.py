@@ -89,6 +89,8 @@ class LaneSequence:
         clamped to the chain."""
         best = None
         for lane, off in zip(self.lanes, self.offsets[:-1]):
+            if best is not None and lane.centre.box_distance(xy) > best[2] + 1e-6:
+                continue                         # farther than the best even at its bounding box
             s, d, dist, _ = lane.centre.locate(xy)
             if best is None or dist < best[2]:
                 best = (off + min(max(s, 0.0), lane.length), d, dist)
