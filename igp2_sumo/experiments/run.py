@@ -342,6 +342,8 @@ def _drive(session: SumoSession, road_map: RoadMap, scenario, params: RunParamet
                               ego_id, goal, dt, agent))
 
     traffic = _ego_ring_traffic(session.config.path, road_map, seed, scenario.instance)
+    if traffic is not None:
+        traffic.prepare(sim)
     rolling = None
     if bridge.rolling_goal:
         route = scenario.vehicles[ego_id].route_edges

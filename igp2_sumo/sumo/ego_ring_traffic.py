@@ -47,6 +47,9 @@ LANE_CHANGE_OFFSET = 0.05
 PATH_REACH = 150.0
 #: Traffic modes a config may ask for.
 TRAFFIC_MODES = ("ego-ring",)
+#: Side [m] of the grid cells that index the candidate places (a spawn looks only at the cells
+#: around the ego instead of every place of the network).
+CELL = 25.0
 
 
 @dataclass(frozen=True)
@@ -152,6 +155,8 @@ class EgoRingTraffic:
         self._next_edges = self._edge_graph()
         self._paths: dict[str, tuple[dict[str, float], dict[str, float]]] = {}
         self._junction_cache: dict[str, dict[str, bool]] = {}
+        self._sizes: dict[str, tuple[float, float]] = {}     # vehicle -> (length, width) [m], fixed in SUMO
+        self._cells: dict[tuple[int, int], np.ndarray] = {}
 
     # -- set-up -----------------------------------------------------------------------------
     def _edge_graph(self) -> dict[str, set[str]]:
@@ -178,6 +183,11 @@ class EgoRingTraffic:
                         todo.append(nxt)
             self._reach[edge] = tuple(sorted(seen))
         return self._reach[edge]
+
+    def prepare(self, sim) -> None:
+        """The one-time set-up (vehicle type, candidate places), before the first `step`; `step`
+        does it itself otherwise."""
+        self._ensure_vtype(sim)
 
     def _ensure_vtype(self, sim) -> None:
         if self._vtype_ready:
@@ -233,6 +243,31 @@ class EgoRingTraffic:
             self._cand_pos = np.zeros(0)
             self._cand_front = self._cand_rear = np.zeros((0, 2))
             self._cand_heading = np.zeros(0)
+        self._index_cells()
+
+    def _index_cells(self) -> None:
+        """Candidate indices (ascending) per CELL x CELL grid cell of their front position."""
+        self._cells = {}
+        if len(self._cand_pos) == 0:
+            return
+        keys = np.floor(self._cand_front / CELL).astype(np.int64)
+        cells, inverse = np.unique(keys, axis=0, return_inverse=True)
+        inverse = inverse.reshape(-1)
+        order = np.argsort(inverse, kind="stable")
+        ends = np.cumsum(np.bincount(inverse, minlength=len(cells)))
+        starts = ends - np.bincount(inverse, minlength=len(cells))
+        for (ix, iy), start, end in zip(cells.tolist(), starts.tolist(), ends.tolist()):
+            self._cells[(ix, iy)] = order[start:end]
+
+    def _candidates_near(self, xy: np.ndarray, reach: float) -> np.ndarray:
+        """Indices (ascending) of every candidate whose front may be within `reach` [m] of `xy`
+        (all those within it, and some further away)."""
+        lo = np.floor((xy - reach) / CELL).astype(np.int64).tolist()
+        hi = np.floor((xy + reach) / CELL).astype(np.int64).tolist()
+        cells = self._cells
+        parts = [cells[(ix, iy)] for ix in range(lo[0], hi[0] + 1) for iy in range(lo[1], hi[1] + 1)
+                 if (ix, iy) in cells]
+        return np.sort(np.concatenate(parts)) if parts else np.zeros(0, dtype=np.int64)
 
     # -- the step ---------------------------------------------------------------------------
     def step(self, sim, ego_id: str, time: float) -> None:
@@ -242,17 +277,21 @@ class EgoRingTraffic:
         present = set(sim.vehicle.getIDList())
         self._confirm_pending(sim, present)
         self._ours &= present
+        if len(self._sizes) > 4 * len(present) + 64:
+            self._sizes = {vid: size for vid, size in self._sizes.items() if vid in present}
         if ego_id not in present:
             return
-        ego = np.asarray(sim.vehicle.getPosition(ego_id), dtype=float)
+        get_position = sim.vehicle.getPosition
+        ego = np.asarray(get_position(ego_id), dtype=float)
         p = self.params
         within: list[tuple[str, np.ndarray]] = []     # non-ego vehicles within the spawn radius
         nearby: list[tuple[str, np.ndarray]] = []     # further out: still leaders/followers of a new one
-        for vid in sorted(present):
-            if vid == ego_id:
-                continue
-            front = np.asarray(sim.vehicle.getPosition(vid), dtype=float)
-            dist = float(np.hypot(*(front - ego)))
+        others = sorted(present)
+        others.remove(ego_id)
+        # front positions [m] and their distances to the ego's front, in one array operation
+        fronts = np.array([get_position(vid) for vid in others], dtype=float).reshape(-1, 2)
+        distances = np.hypot(fronts[:, 0] - ego[0], fronts[:, 1] - ego[1]).tolist()
+        for vid, front, dist in zip(others, fronts, distances):
             if dist <= p.spawn_radius:
                 within.append((vid, front))
             elif vid in self._ours:
@@ -271,10 +310,16 @@ class EgoRingTraffic:
         if placed < deficit:
             self.counters.no_place += 1
 
+    def _size(self, sim, vid: str) -> tuple[float, float]:
+        """(length, width) [m] of a vehicle, read from SUMO once."""
+        size = self._sizes.get(vid)
+        if size is None:
+            size = self._sizes[vid] = (float(sim.vehicle.getLength(vid)), float(sim.vehicle.getWidth(vid)))
+        return size
+
     def _describe(self, sim, vid: str, front: np.ndarray) -> _Other:
         heading = math.radians(90.0 - float(sim.vehicle.getAngle(vid)))
-        length = float(sim.vehicle.getLength(vid))
-        width = float(sim.vehicle.getWidth(vid))
+        length, width = self._size(sim, vid)
         centre = front - 0.5 * length * np.array([math.cos(heading), math.sin(heading)])
         lane_id = sim.vehicle.getLaneID(vid)
         lane = self.road_map.lanes.get(lane_id)
@@ -304,11 +349,14 @@ class EgoRingTraffic:
         p = self.params
         if len(self._cand_pos) == 0:
             return 0
-        d_front = np.hypot(*(self._cand_front - ego).T)
-        d_rear = np.hypot(*(self._cand_rear - ego).T)
         inner = p.observation_radius + p.placement_margin
         outer = p.spawn_radius - p.placement_margin
-        ring = np.flatnonzero((np.minimum(d_front, d_rear) >= inner) & (np.maximum(d_front, d_rear) <= outer))
+        # Only places whose front may be within `outer` can be in the ring (the same places, in
+        # the same order, as testing every place of the network).
+        near = self._candidates_near(ego, outer + 1.0)
+        d_front = np.hypot(*(self._cand_front[near] - ego).T)
+        d_rear = np.hypot(*(self._cand_rear[near] - ego).T)
+        ring = near[(np.minimum(d_front, d_rear) >= inner) & (np.maximum(d_front, d_rear) <= outer)]
         if len(ring) == 0:
             return 0
         order = self.rng.permutation(ring)[: p.attempts_per_step]
@@ -336,7 +384,8 @@ class EgoRingTraffic:
             self.counters.added += 1
             record = SpawnRecord(time=float(time), vehicle_id=vid, lane_id=lane.id, pos=pos,
                                  speed=speed, route=tuple(route),
-                                 distance=float(d_front[c]), rear_distance=float(d_rear[c]))
+                                 distance=float(np.hypot(*(self._cand_front[c] - ego))),
+                                 rear_distance=float(np.hypot(*(self._cand_rear[c] - ego))))
             self._pending[vid] = record
             front = self._cand_front[c]
             h = float(self._cand_heading[c])
