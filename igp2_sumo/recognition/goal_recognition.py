@@ -37,7 +37,13 @@ algorithm above:
   junction lines it crosses, and every piece is kept, so a piece that comes back (the same plan
   at the next call, another goal's plan through the same junctions, another vehicle on the
   same roads) is not smoothed again (`PiecewiseSmoother`); when the vehicle keeps to last
-  call's smoothed plan, that plan is carried on from where the vehicle is (`reanchor`).
+  call's smoothed plan, that plan is carried on from where the vehicle is (`reanchor`). Pieces
+  also end where a standstill ends (a wait at a line): the departure from the line comes back
+  whatever the wait lasted.
+- Goals whose weight cannot matter are not smoothed (`negligible_weight`): a maneuver
+  hypothesis' goals are smoothed in the order of their most optimistic weight (open-loop
+  time, no jerk or curvature cost), and the rest is left when, together, they could not reach
+  p(goal, maneuver) = 1e-3 however they smoothed; they get posterior 0 and no predictions.
 - The other vehicles' predictions and the give-way monitors are built once per frame for all
   vehicles (each vehicle's context takes its rows).
 """
