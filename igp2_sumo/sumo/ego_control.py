@@ -56,8 +56,10 @@ class RouteUpdate:
     message: str = ""
 
 
-#: [m] moveToXY looks for the ego's lane within this distance of the commanded front bumper.
-MATCH_THRESHOLD = 20.0
+#: [m] moveToXY looks for the ego's lane within this distance of the commanded front bumper. A
+#: lane more than about 3.5 m further than the nearest one never wins SUMO's lane choice, and
+#: one more than half a lane width beyond its edge takes the ego off the network anyway.
+MATCH_THRESHOLD = 10.0
 
 
 class EgoController:
@@ -98,8 +100,9 @@ class EgoController:
         state = cmd.state
         fx, fy = front_from_centre(state.position, state.heading, self.length)
         v = self.sim.vehicle
-        # matchThreshold 20 m (SUMO's default is 100 m): the commanded front is always near a lane,
-        # and SUMO then matches it against fewer lanes (~30% of moveToXY's cost on S4).
+        # matchThreshold 10 m (SUMO's default is 100 m): the commanded front is always near a lane,
+        # and SUMO then matches it against fewer lanes (moveToXY cost about 110 us at 100 m, 70 at
+        # 20 m, 50 at 10 m on S4; identical runs on S1-S4, both irrational variants and two towns).
         v.moveToXY(self.ego_id, "", -1, fx, fy, sumo_angle(state.heading), keepRoute=2, matchThreshold=MATCH_THRESHOLD)
         v.setSpeed(self.ego_id, max(float(state.speed), 0.0))
         lane_ids = tuple(cmd.route_lane_ids or ())
