@@ -467,8 +467,8 @@ def _goal_nearness(goal) -> Callable[[Any], bool]:
     limit = (reach + 1.0) ** 2
 
     def near(state) -> bool:
-        position = state.position
-        dx, dy = position[0] - gx, position[1] - gy
+        x, y = state.position.tolist()      # Python floats: cheaper arithmetic than numpy scalars
+        dx, dy = x - gx, y - gy
         return not dx * dx + dy * dy > limit     # NaN: ask the goal
 
     return near
