@@ -8,6 +8,8 @@ speed. Velocity smoothing (IPOPT) later refines whole plans.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from igp2_sumo.core.state import VehicleDims
@@ -26,29 +28,34 @@ def curvature_speed_limit(curvature: np.ndarray, max_lateral_acceleration: float
 def braking_envelope(s: np.ndarray, target: np.ndarray, deceleration: float) -> np.ndarray:
     """Highest speed [m/s] at each s [m] from which all later targets are reachable braking at
     `deceleration` [m/s^2]."""
-    env = np.array(target, dtype=float)
+    env = np.array(target, dtype=float).tolist()      # plain floats: this loop runs per maneuver
+    arc = np.asarray(s, dtype=float).tolist()
     for i in range(len(env) - 2, -1, -1):
-        reach = np.sqrt(env[i + 1] ** 2 + 2.0 * deceleration * max(s[i + 1] - s[i], 0.0))
+        nxt = env[i + 1]
+        reach = math.sqrt(nxt ** 2 + 2.0 * deceleration * max(arc[i + 1] - arc[i], 0.0))
         if reach < env[i]:
             env[i] = reach
-    return env
+    return np.array(env)
 
 
 def open_loop_speeds(s: np.ndarray, target: np.ndarray, initial_speed: float,
                      acceleration: float, deceleration: float) -> np.ndarray:
     """Speeds [m/s] along s [m]: start at initial_speed, accelerate at most `acceleration`,
     meet every target ahead braking at most `deceleration` [m/s^2]."""
-    env = braking_envelope(s, target, deceleration)
-    v = np.empty_like(env)
-    v[0] = initial_speed
+    env = braking_envelope(s, target, deceleration).tolist()
+    arc = np.asarray(s, dtype=float).tolist()
+    v = [0.0] * len(env)
+    if v:
+        v[0] = float(initial_speed)
     for i in range(1, len(v)):
-        ds = max(s[i] - s[i - 1], 0.0)
-        up = np.sqrt(v[i - 1] ** 2 + 2.0 * acceleration * ds)
+        ds = max(arc[i] - arc[i - 1], 0.0)
+        prev = v[i - 1] ** 2
+        up = math.sqrt(prev + 2.0 * acceleration * ds)
         # When a target cannot be met comfortably (we start too fast), brake at twice the
         # comfortable deceleration rather than jump.
-        down = np.sqrt(max(v[i - 1] ** 2 - 4.0 * deceleration * ds, 0.0))
+        down = math.sqrt(max(prev - 4.0 * deceleration * ds, 0.0))
         v[i] = min(up, max(env[i], down))
-    return v
+    return np.array(v)
 
 
 def stationary(state_xy: np.ndarray, heading: float, t0: float, duration: float, dt: float,
