@@ -8,14 +8,26 @@ holds for every point that lies beside the line.
 
 from __future__ import annotations
 
+import math
+from bisect import bisect_right
+
 import numpy as np
+
+
+def point_xy(xy) -> tuple[float, float]:
+    """A point given as a 2-sequence or a (2,) array, as two Python floats."""
+    if isinstance(xy, np.ndarray):
+        x, y = (xy if xy.shape == (2,) else np.asarray(xy, dtype=float).reshape(2)).tolist()
+    else:
+        x, y = xy
+    return float(x), float(y)
 
 
 class Polyline:
     """An immutable polyline of (N, 2) points [m] with vectorised projection."""
 
     __slots__ = ("points", "s", "length", "_seg_start", "_seg_vec", "_seg_len", "_seg_dir",
-                 "_seg_heading", "_box")
+                 "_seg_heading", "_box", "_plain")
 
     def __init__(self, points: np.ndarray):
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
@@ -42,6 +54,8 @@ class Polyline:
         self._seg_len = seg_len
         self._seg_dir = vec / seg_len[:, None]
         self._seg_heading = np.arctan2(vec[:, 1], vec[:, 0])
+        self._box = None
+        self._plain = None
 
     def __len__(self) -> int:
         return len(self.points)
@@ -74,35 +88,71 @@ class Polyline:
     def locate(self, xy) -> tuple[float, float, float, float]:
         """One point in one pass: (s [m], d [m]) as `project` gives them, the distance [m] to the
         line with ends not extended (as `distance`), and the heading [rad] at s clamped to the line."""
-        rel = np.asarray(xy, dtype=float).reshape(2) - self._seg_start
-        direction = self._seg_dir
-        t = rel[:, 0] * direction[:, 0] + rel[:, 1] * direction[:, 1]
-        tc = np.minimum(np.maximum(t, 0.0), self._seg_len)
-        gap2 = (rel[:, 0] - tc * direction[:, 0]) ** 2 + (rel[:, 1] - tc * direction[:, 1]) ** 2
-        dist = float(np.sqrt(gap2.min()))
-        # Extend the first segment backwards and the last one forwards, as `project` does.
-        last = len(t) - 1
-        if t[0] < 0.0 or t[last] > self._seg_len[last]:
-            tc = tc.copy()
-            gap2 = gap2.copy()
-            for i in {0, last}:
-                if t[i] < 0.0 and i == 0 or t[i] > self._seg_len[i] and i == last:
-                    tc[i] = t[i]
-                    gap2[i] = (rel[i, 0] - t[i] * direction[i, 0]) ** 2 + (rel[i, 1] - t[i] * direction[i, 1]) ** 2
-        best = int(np.argmin(gap2))
-        s = float(self.s[best] + tc[best])
-        d = float(direction[best, 0] * rel[best, 1] - direction[best, 1] * rel[best, 0])
-        segment = int(np.searchsorted(self.s, min(max(s, 0.0), self.length), side="right")) - 1
-        heading = float(self._seg_heading[min(max(segment, 0), last)])
-        return s, d, dist, heading
+        x, y = point_xy(xy)
+        return self.locate_xy(x, y)
+
+    def locate_xy(self, x: float, y: float) -> tuple[float, float, float, float]:
+        """`locate` of the point (x, y) given as Python floats.
+
+        Lanes have a handful of segments, so this loops over them in plain floats (numpy's
+        per-call cost was most of the time) with the same operations in the same order as the
+        array version had: the same floats come out."""
+        plain = self._plain
+        if plain is None:
+            plain = self._plain_geometry()
+        segments, s_at, headings = plain
+        last = len(segments) - 1
+        dist2 = math.inf          # nearest segment, ends not extended
+        best_gap2 = math.inf      # nearest segment, first and last extended (first index wins ties)
+        best = -1
+        best_t = best_rx = best_ry = best_ux = best_uy = 0.0
+        for i, (sx, sy, ux, uy, length) in enumerate(segments):
+            rx = x - sx
+            ry = y - sy
+            t = rx * ux + ry * uy
+            tc = t if t > 0.0 else 0.0
+            if tc > length:
+                tc = length
+            ex = rx - tc * ux
+            ey = ry - tc * uy
+            gap2 = ex * ex + ey * ey
+            if gap2 < dist2:
+                dist2 = gap2
+            if (i == 0 and t < 0.0) or (i == last and t > length):
+                tc = t
+                ex = rx - t * ux
+                ey = ry - t * uy
+                gap2 = ex * ex + ey * ey
+            if gap2 < best_gap2 or best < 0:
+                best_gap2, best, best_t = gap2, i, tc
+                best_rx, best_ry, best_ux, best_uy = rx, ry, ux, uy
+        s = s_at[best] + best_t
+        d = best_ux * best_ry - best_uy * best_rx
+        segment = bisect_right(s_at, min(max(s, 0.0), self.length)) - 1
+        heading = headings[min(max(segment, 0), last)]
+        return s, d, math.sqrt(dist2), heading
+
+    def _plain_geometry(self):
+        """Per-segment (start x, start y, unit x, unit y, length), the s of every point and the
+        segment headings, as Python floats (built on the first `locate`)."""
+        start, direction = self._seg_start, self._seg_dir
+        segments = tuple(zip(start[:, 0].tolist(), start[:, 1].tolist(), direction[:, 0].tolist(),
+                             direction[:, 1].tolist(), self._seg_len.tolist()))
+        plain = self._plain = (segments, self.s.tolist(), self._seg_heading.tolist())
+        return plain
+
+    def box(self) -> tuple[float, float, float, float]:
+        """(min x, min y, max x, max y) [m] of the line's points."""
+        box = self._box
+        if box is None:
+            lo, hi = self.points.min(axis=0), self.points.max(axis=0)
+            box = self._box = (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
+        return box
 
     def box_distance(self, xy) -> float:
         """Distance [m] from a point to the bounding box of the line's points: a lower bound of
         its distance to the line (cheap, for skipping lines that cannot be the nearest)."""
-        box = getattr(self, "_box", None)
-        if box is None:
-            lo, hi = self.points.min(axis=0), self.points.max(axis=0)
-            box = self._box = (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
+        box = self._box or self.box()
         x, y = float(xy[0]), float(xy[1])
         dx = box[0] - x if x < box[0] else (x - box[2] if x > box[2] else 0.0)
         dy = box[1] - y if y < box[1] else (y - box[3] if y > box[3] else 0.0)
