@@ -55,6 +55,21 @@ class Trajectory:
             arr.setflags(write=False)
             object.__setattr__(self, name, arr)
 
+    @classmethod
+    def _own(cls, t, x, y, heading, speed, acceleration, dims) -> "Trajectory":
+        """A trajectory of float64 1-D arrays of equal length that nobody else writes to (fresh
+        results of numpy operations, or arrays already read-only): they are taken as they are
+        and made read-only, instead of copied by `__post_init__`. The same values either way."""
+        out = object.__new__(cls)
+        setattr_ = object.__setattr__
+        for name, arr in (("t", t), ("x", x), ("y", y), ("heading", heading), ("speed", speed),
+                          ("acceleration", acceleration)):
+            if arr.flags.writeable:
+                arr.setflags(write=False)
+            setattr_(out, name, arr)
+        setattr_(out, "dims", dims)
+        return out
+
     # -- construction -----------------------------------------------------------------------
     @classmethod
     def from_states(cls, states: list[AgentState]) -> "Trajectory":
@@ -84,6 +99,19 @@ class Trajectory:
             heading = path_heading(xy)
         acc = _gradient(v, t)
         return cls(t=t, x=xy[:, 0], y=xy[:, 1], heading=heading, speed=v, acceleration=acc, dims=dims)
+
+    @classmethod
+    def _along(cls, x: np.ndarray, y: np.ndarray, ds: np.ndarray, crawl: np.ndarray, heading: np.ndarray,
+               speed: np.ndarray, t0: float, dims: VehicleDims) -> "Trajectory":
+        """`from_path` of the points (x, y) with the path's parts precomputed (read-only arrays,
+        shared by the trajectories along one path): ds = the distances between the points and
+        crawl = np.where(ds > 1e-6, ds / 1e-3, 0.0). The same operations in the same order."""
+        v = np.maximum(np.asarray(speed, dtype=float), 0.0)
+        vm = 0.5 * (v[:-1] + v[1:])
+        dt = np.where(vm > 1e-3, ds / np.maximum(vm, 1e-3), crawl)
+        t = t0 + np.concatenate([[0.0], np.cumsum(dt)])
+        acc = _gradient(v, t)
+        return cls._own(t, x, y, heading, v, acc, dims)
 
     # -- basic properties -------------------------------------------------------------------
     def __len__(self) -> int:
@@ -194,9 +222,13 @@ class Trajectory:
             return Trajectory(np.asarray(times, float), rep(self.x), rep(self.y), rep(self.heading),
                               rep(self.speed), rep(self.acceleration), self.dims)
         heading = _wrap(np.interp(tq, self.t, np.unwrap(self.heading)))
-        return Trajectory(np.asarray(times, float), np.interp(tq, self.t, self.x), np.interp(tq, self.t, self.y),
-                          heading, np.interp(tq, self.t, self.speed),
-                          np.interp(tq, self.t, self.acceleration), self.dims)
+        if tq.ndim != 1:
+            return Trajectory(np.asarray(times, float), np.interp(tq, self.t, self.x), np.interp(tq, self.t, self.y),
+                              heading, np.interp(tq, self.t, self.speed),
+                              np.interp(tq, self.t, self.acceleration), self.dims)
+        return Trajectory._own(np.array(times, dtype=float), np.interp(tq, self.t, self.x),
+                               np.interp(tq, self.t, self.y), heading, np.interp(tq, self.t, self.speed),
+                               np.interp(tq, self.t, self.acceleration), self.dims)
 
     def slice(self, start: float | None = None, end: float | None = None) -> "Trajectory":
         """Samples with start <= t <= end [s]; at least one sample is kept."""
@@ -210,7 +242,7 @@ class Trajectory:
     def concat(self, other: "Trajectory") -> "Trajectory":
         """This trajectory followed by `other`; other's samples at or before our end are dropped."""
         keep = other.t > self.end_time + 1e-9
-        return Trajectory(
+        return Trajectory._own(
             np.concatenate([self.t, other.t[keep]]), np.concatenate([self.x, other.x[keep]]),
             np.concatenate([self.y, other.y[keep]]), np.concatenate([self.heading, other.heading[keep]]),
             np.concatenate([self.speed, other.speed[keep]]),
@@ -218,7 +250,7 @@ class Trajectory:
 
     def shifted(self, dt: float) -> "Trajectory":
         """The same motion with every time shifted by dt [s]."""
-        return Trajectory(self.t + dt, self.x, self.y, self.heading, self.speed, self.acceleration, self.dims)
+        return Trajectory._own(self.t + dt, self.x, self.y, self.heading, self.speed, self.acceleration, self.dims)
 
 
 def path_heading(xy: np.ndarray) -> np.ndarray:
