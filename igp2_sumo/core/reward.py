@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from igp2_sumo.core.trajectory import Trajectory
+from igp2_sumo.core.trajectory import Trajectory, _gradient, _wrap
 
 ELEMENTS = ("time", "jerk_lon", "jerk_lat", "curvature", "safety")
 
@@ -75,6 +75,19 @@ def _integral(values: np.ndarray, coords: np.ndarray) -> float:
     return float(np.sum(0.5 * (values[1:] + values[:-1]) * np.diff(coords)))
 
 
+def _smoothness(t, x, y, heading, speed, acc) -> dict:
+    """The jerk and curvature elements on (resampled) arrays: `Trajectory.jerk`, `.lateral_jerk`
+    and `.curvature` with the heading unwrapped once, the same operations in the same order."""
+    unwrapped = np.unwrap(heading)
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
+    lateral = speed * _gradient(unwrapped, t)
+    return {
+        "jerk_lon": _integral(np.abs(_gradient(acc, t)), t),
+        "jerk_lat": _integral(np.abs(_gradient(lateral, t)), t),
+        "curvature": _integral(np.abs(_gradient(unwrapped, arc)), arc),
+    }
+
+
 def reward(trajectory: Trajectory, weights: RewardWeights = RewardWeights(),
            headway: np.ndarray | None = None) -> RewardResult:
     """Reward elements of a trajectory; `headway` [s] per sample to the leader (inf if none).
@@ -84,19 +97,22 @@ def reward(trajectory: Trajectory, weights: RewardWeights = RewardWeights(),
     trajectory resampled every `weights.resolution` seconds, which acts as a low-pass.
     """
     t = trajectory.t
-    coarse = trajectory
     if trajectory.duration > 2 * weights.resolution and len(trajectory) > 2:
         times = np.arange(t[0], t[-1] + 1e-9, weights.resolution)
         if times[-1] < t[-1] - 1e-9:
             times = np.append(times, t[-1])
-        coarse = trajectory.sample(times)
-    elements = {
-        "time": trajectory.duration,
-        "jerk_lon": _integral(np.abs(coarse.jerk), coarse.t),
-        "jerk_lat": _integral(np.abs(coarse.lateral_jerk), coarse.t),
-        "curvature": _integral(np.abs(coarse.curvature), coarse.arc_length),
-        "safety": 0.0,
-    }
+        # `trajectory.sample(times)`'s arrays, without building the Trajectory
+        tq = np.clip(times, t[0], t[-1])
+        ct = times
+        cx, cy = np.interp(tq, t, trajectory.x), np.interp(tq, t, trajectory.y)
+        cheading = _wrap(np.interp(tq, t, np.unwrap(trajectory.heading)))
+        cspeed, cacc = np.interp(tq, t, trajectory.speed), np.interp(tq, t, trajectory.acceleration)
+    else:
+        ct, cx, cy = t, trajectory.x, trajectory.y
+        cheading, cspeed, cacc = trajectory.heading, trajectory.speed, trajectory.acceleration
+    elements = {"time": trajectory.duration}
+    elements.update(_smoothness(ct, cx, cy, cheading, cspeed, cacc))
+    elements["safety"] = 0.0
     if headway is not None and len(headway) == len(t):
         short = np.clip(1.0 - np.asarray(headway, dtype=float) / weights.safe_headway, 0.0, 1.0)
         elements["safety"] = _integral(short, t)
