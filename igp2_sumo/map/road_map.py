@@ -3,7 +3,8 @@
 `RoadMap.from_sumo(path)` keeps every lane that passenger cars may use (junction-internal
 lanes included), links them through SUMO's connections, copies SUMO's right-of-way tables
 into each junction, and indexes lane centre lines in a k-d tree so that position-to-lane
-queries never scan all lanes.
+queries never scan all lanes. A grid of 4 m cells remembers, per cell that a query reached,
+the lanes that may be near it; queries skip lanes whose bounding box is already too far.
 """
 
 from __future__ import annotations
@@ -21,10 +22,15 @@ from scipy.spatial import cKDTree
 
 from igp2_sumo.map.junction import Junction
 from igp2_sumo.map.lane import Connection, Lane, LaneLink, RightOfWay, TurnDirection
-from igp2_sumo.map.polyline import Polyline
+from igp2_sumo.map.polyline import Polyline, point_xy
 
 #: Spacing [m] of the lane sample points in the spatial index.
 INDEX_SPACING = 1.0
+#: Side [m] of the grid cells that remember which lanes may be near a point in them.
+GRID_CELL = 4.0
+#: Query radius [m] up to which the grid answers (best_lane_at's default 3 m, lanes_at's goal
+#: areas of 3.5 m); larger radii ask the k-d tree.
+GRID_REACH = 3.5
 #: Vehicle class whose lanes count as drivable.
 DRIVING_CLASS = "passenger"
 
@@ -40,6 +46,10 @@ class Roundabout:
     junction_ids: tuple[str, ...]
     edge_ids: tuple[str, ...]
     lanes: tuple[Lane, ...]
+
+
+def _first(item):
+    return item[0]
 
 
 def wrap_angle(angle):
@@ -296,9 +306,62 @@ class RoadMap:
         hi = self._index_points.max(axis=0)
         self.bounding_box = (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
 
+        # The bounding boxes of the lanes' points, all lanes at once; the per-lane entries that
+        # the queries read are made when a grid cell first needs them (`_entry`).
+        starts = np.concatenate([[0], np.cumsum([len(line) for line in lines])[:-1]])
+        points = np.concatenate([line.points for line in lines])
+        self._boxes = np.hstack([np.minimum.reduceat(points, starts), np.maximum.reduceat(points, starts)])
+        self._entries: list[tuple | None] = [None] * len(lines)
+        # Lanes that may lie within `_grid_reach` of some point of a grid cell, per cell, filled
+        # in as queries reach the cells; queries with a larger radius ask the k-d tree.
+        self._grid_reach = max(GRID_REACH, self._max_half_width)
+        self._grid: dict[tuple[int, int], tuple] = {}
+
     def _candidates(self, xy, radius: float) -> list[Lane]:
         hits = self._tree.query_ball_point(np.asarray(xy, dtype=float), r=radius + INDEX_SPACING / 2 + 1e-6)
         return [self._lane_list[i] for i in sorted(set(self._index_owner[hits].tolist()))]
+
+    def _near(self, x: float, y: float, radius: float) -> tuple | list:
+        """Entries (see `_build_index`) of every lane whose centre line may come within `radius`
+        [m] of (x, y), and possibly a few more, in lane order."""
+        if not (math.isfinite(x) and math.isfinite(y)):
+            raise ValueError(f"the point must be finite, got ({x}, {y})")
+        if radius > self._grid_reach:
+            hits = self._tree.query_ball_point((x, y), r=radius + INDEX_SPACING / 2 + 1e-6)
+            return [self._entries[i] or self._entry(i) for i in sorted(set(self._index_owner[hits].tolist()))]
+        key = (int(x // GRID_CELL), int(y // GRID_CELL))
+        entries = self._grid.get(key)
+        if entries is None:
+            entries = self._grid[key] = self._cell_entries(*key)
+        return entries
+
+    def _entry(self, i: int) -> tuple:
+        """What the queries read of lane i: (i, lane, centre line, half width, length, and the
+        bounding box of the centre line's points: min x, min y, max x, max y)."""
+        lane = self._lane_list[i]
+        box = tuple(self._boxes[i].tolist())
+        if lane.centre._box is None:
+            lane.centre._box = box
+        entry = self._entries[i] = (i, lane, lane.centre, lane.width / 2, lane.length, *box)
+        return entry
+
+    def _cell_entries(self, ix: int, iy: int) -> tuple:
+        """The lanes with a sample point near enough to the cell that they may pass within
+        `_grid_reach` of a point in it, less those whose bounding box is farther than that from
+        the cell (1 mm of slack for rounding)."""
+        x0, y0 = ix * GRID_CELL, iy * GRID_CELL
+        x1, y1 = x0 + GRID_CELL, y0 + GRID_CELL
+        reach = self._grid_reach + 1e-3
+        radius = reach + GRID_CELL * math.sqrt(0.5) + INDEX_SPACING / 2
+        hits = self._tree.query_ball_point((x0 + GRID_CELL / 2, y0 + GRID_CELL / 2), r=radius)
+        entries = []
+        for i in sorted(set(self._index_owner[hits].tolist())):
+            entry = self._entries[i] or self._entry(i)
+            dx = max(entry[5] - x1, x0 - entry[7], 0.0)
+            dy = max(entry[6] - y1, y0 - entry[8], 0.0)
+            if dx * dx + dy * dy <= reach * reach:
+                entries.append(entry)
+        return tuple(entries)
 
     def lanes_at(self, xy, heading: float | None = None, max_distance: float | None = None,
                  heading_tolerance: float = math.pi / 2) -> list[Lane]:
@@ -308,12 +371,17 @@ class RoadMap:
         centre line is within `max_distance` [m]. With a heading [rad], only lanes whose
         direction there is within `heading_tolerance` [rad].
         """
-        xy = np.asarray(xy, dtype=float)
+        x, y = point_xy(xy)
         radius = self._max_half_width if max_distance is None else max_distance
         found = []
-        for lane in self._candidates(xy, radius):
-            _, _, dist, lane_heading = lane.centre.locate(xy)
-            limit = lane.width / 2.0 if max_distance is None else max_distance
+        for _, lane, centre, half_width, _, bx0, by0, bx1, by1 in self._near(x, y, radius):
+            limit = half_width if max_distance is None else max_distance
+            # The distance to the box of the line's points is a lower bound of the distance.
+            dx = bx0 - x if x < bx0 else (x - bx1 if x > bx1 else 0.0)
+            dy = by0 - y if y < by0 else (y - by1 if y > by1 else 0.0)
+            if dx * dx + dy * dy > (limit + 1e-6) ** 2:
+                continue
+            _, _, dist, lane_heading = centre.locate_xy(x, y)
             if dist > limit + 1e-9:
                 continue
             if heading is not None and abs(math.remainder(heading - lane_heading, math.tau)) > heading_tolerance:
@@ -324,17 +392,33 @@ class RoadMap:
 
     def best_lane_at(self, xy, heading: float | None = None, max_distance: float = 3.0) -> Lane | None:
         """The lane a vehicle at `xy` heading `heading` [rad] is most likely on, or None."""
-        xy = np.asarray(xy, dtype=float)
-        best, best_score = None, math.inf
-        for lane in self._candidates(xy, max_distance):
-            s, d, dist, lane_heading = lane.centre.locate(xy)
+        x, y = point_xy(xy)
+        # Lanes nearest to their bounding box first; a lane whose box is farther than the best
+        # score so far cannot score better (score >= distance >= box distance). Equal scores go
+        # to the lane first in lane order, as when every lane was scored in that order.
+        near = []
+        reach2 = (max_distance + 1e-6) ** 2
+        for entry in self._near(x, y, max_distance):
+            _, _, _, _, _, bx0, by0, bx1, by1 = entry
+            dx = bx0 - x if x < bx0 else (x - bx1 if x > bx1 else 0.0)
+            dy = by0 - y if y < by0 else (y - by1 if y > by1 else 0.0)
+            box2 = dx * dx + dy * dy
+            if box2 <= reach2:
+                near.append((box2, entry))
+        if len(near) > 1:
+            near.sort(key=_first)
+        best, best_score, best_order = None, math.inf, -1
+        for box2, (order, lane, centre, half_width, length, *_) in near:
+            if box2 > (best_score + 1e-6) ** 2:
+                break
+            s, d, dist, lane_heading = centre.locate_xy(x, y)
             if dist > max_distance:
                 continue
             # Rank: on the lane's strip, then only within its rounded end (the point is past
             # the lane's end, usually on the next lane), then merely nearby.
-            if dist > lane.width / 2:
+            if dist > half_width:
                 score = dist + 10.0
-            elif 0.0 <= s <= lane.length and abs(d) <= lane.width / 2:
+            elif 0.0 <= s <= length and abs(d) <= half_width:
                 score = dist
             else:
                 score = dist + 5.0
@@ -343,15 +427,20 @@ class RoadMap:
                 if dh > math.pi / 2:
                     continue
                 score += 2.0 * dh
-            if score < best_score:
-                best, best_score = lane, score
+            if score < best_score or (score == best_score and order < best_order):
+                best, best_score, best_order = lane, score, order
         return best
 
     def on_road(self, xy, margin: float = 0.0) -> bool:
         """Whether a point [m] lies on the surface of some drivable lane (plus margin [m])."""
-        xy = np.asarray(xy, dtype=float)
-        for lane in self._candidates(xy, self._max_half_width + margin):
-            if float(lane.centre.distance(xy)) <= lane.width / 2 + margin:
+        x, y = point_xy(xy)
+        point = np.array((x, y))
+        for _, lane, centre, half_width, _, bx0, by0, bx1, by1 in self._near(x, y, self._max_half_width + margin):
+            dx = bx0 - x if x < bx0 else (x - bx1 if x > bx1 else 0.0)
+            dy = by0 - y if y < by0 else (y - by1 if y > by1 else 0.0)
+            if dx * dx + dy * dy > (half_width + margin + 1e-6) ** 2:
+                continue
+            if float(centre.distance(point)) <= lane.width / 2 + margin:
                 return True
         return False
 
