@@ -283,6 +283,82 @@ def test_lanes_at_agrees_with_a_brute_force_scan(network):
     assert checked["hits"] > 0
 
 
+def scan_best_lane(road_map: RoadMap, xy, heading, max_distance: float = 3.0):
+    """best_lane_at's ranking over every lane in lane order, first lowest score wins."""
+    best, best_score = None, math.inf
+    for lane in road_map.lanes.values():
+        s, d, dist, lane_heading = lane.centre.locate(xy)
+        if dist > max_distance:
+            continue
+        if dist > lane.width / 2:
+            score = dist + 10.0
+        elif 0.0 <= s <= lane.length and abs(d) <= lane.width / 2:
+            score = dist
+        else:
+            score = dist + 5.0
+        if heading is not None:
+            dh = abs(math.remainder(heading - lane_heading, math.tau))
+            if dh > math.pi / 2:
+                continue
+            score += 2.0 * dh
+        if score < best_score:
+            best, best_score = lane, score
+    return best
+
+
+def scan_lanes_at(road_map: RoadMap, xy, heading, max_distance, tolerance=math.pi / 2):
+    """lanes_at's filter over every lane in lane order, then a stable sort by distance."""
+    found = []
+    for lane in road_map.lanes.values():
+        _, _, dist, lane_heading = lane.centre.locate(xy)
+        limit = lane.width / 2 if max_distance is None else max_distance
+        if dist > limit + 1e-9:
+            continue
+        if heading is not None and abs(math.remainder(heading - lane_heading, math.tau)) > tolerance:
+            continue
+        found.append((dist, lane))
+    found.sort(key=lambda item: item[0])
+    return [lane for _, lane in found]
+
+
+def test_queries_pick_what_a_scan_of_every_lane_picks(network):
+    """The grid cells and the bounding-box skips only save work: best_lane_at returns the very
+    lane, lanes_at the very list and on_road the answer of a scan over all lanes, also for
+    points on cell borders, far off the map and radii beyond the grid's reach."""
+    path, road_map = network
+    scan = _SCANS.setdefault(path, SegmentScan(road_map))
+    half_widths = np.array([lane.width / 2 for lane in scan.lanes])
+    x0, y0, x1, y1 = road_map.bounding_box
+    anywhere = st.tuples(st.floats(x0 - 10, x1 + 10), st.floats(y0 - 10, y1 + 10))
+    on_cell_border = st.tuples(st.integers(int(x0 // 4) - 1, int(x1 // 4) + 1),
+                               st.integers(int(y0 // 4) - 1, int(y1 // 4) + 1),
+                               st.floats(0.0, 4.0)).map(lambda c: (4.0 * c[0], 4.0 * c[1] + c[2]))
+    checked = {"best": 0, "at": 0}
+
+    @settings(max_examples=100)
+    @given(xy=st.one_of(_points_near_lanes(road_map), _points_near_lanes(road_map), anywhere,
+                        on_cell_border),
+           heading=st.one_of(st.none(), st.floats(-4.0, 4.0)),
+           max_distance=st.one_of(st.none(), st.floats(0.1, 3.0), st.floats(3.0, 9.0)),
+           margin=st.floats(-0.5, 3.0))
+    def check(xy, heading, max_distance, margin):
+        reach = 3.0 if max_distance is None else max_distance
+        best = road_map.best_lane_at(xy, heading, reach)
+        assert best is scan_best_lane(road_map, xy, heading, reach)
+        found = road_map.lanes_at(xy, heading=heading, max_distance=max_distance)
+        assert found == scan_lanes_at(road_map, xy, heading, max_distance)
+        gap = scan.distances(xy) - (half_widths + margin)     # exact distances near 0 only
+        on_road = bool((gap < -1e-6).any()) or any(
+            scan.lanes[i].distance(np.asarray(xy)) <= scan.lanes[i].width / 2 + margin
+            for i in np.flatnonzero(np.abs(gap) <= 1e-6))
+        assert road_map.on_road(xy, margin) == on_road
+        checked["best"] += best is not None
+        checked["at"] += len(found)
+
+    check()
+    assert checked["best"] > 0 and checked["at"] > 0
+
+
 # -- routing --------------------------------------------------------------------------------
 def reachable_from(start) -> set[str]:
     """Lane ids reachable by following successors and lane changes on normal lanes."""
