@@ -175,7 +175,7 @@ class Lane:
 
     def contains(self, xy, margin: float = 0.0) -> bool:
         """Whether a point lies on the lane surface (within half its width plus margin) [m]."""
-        s, d, _ = self.centre.project(xy)
+        s, d = self.centre.local_coordinates(xy)
         return bool(-margin <= s <= self.length + margin and abs(d) <= self.width / 2 + margin)
 
     # -- topology ---------------------------------------------------------------------------

@@ -141,6 +141,34 @@ class Polyline:
         plain = self._plain = (segments, self.s.tolist(), self._seg_heading.tolist())
         return plain
 
+    def _project_xy(self, x: float, y: float) -> tuple[float, float]:
+        """(s, d) of one point as `project` computes them (first and last segments extended,
+        the same float operations on the segments, first nearest segment), in plain floats."""
+        plain = self._plain
+        if plain is None:
+            plain = self._plain_geometry()
+        segments, s_at, _ = plain
+        last = len(segments) - 1
+        best_gap2 = math.inf
+        best = -1
+        best_t = best_rx = best_ry = best_ux = best_uy = 0.0
+        for i, (sx, sy, ux, uy, length) in enumerate(segments):
+            rx = x - sx
+            ry = y - sy
+            t = rx * ux + ry * uy
+            tc = t
+            if i > 0 and tc < 0.0:
+                tc = 0.0
+            if i < last and tc > length:
+                tc = length
+            ex = x - (sx + tc * ux)
+            ey = y - (sy + tc * uy)
+            gap2 = ex * ex + ey * ey
+            if gap2 < best_gap2 or best < 0:
+                best_gap2, best, best_t = gap2, i, tc
+                best_rx, best_ry, best_ux, best_uy = rx, ry, ux, uy
+        return s_at[best] + best_t, best_ux * best_ry - best_uy * best_rx
+
     def box(self) -> tuple[float, float, float, float]:
         """(min x, min y, max x, max y) [m] of the line's points."""
         box = self._box
@@ -160,6 +188,8 @@ class Polyline:
 
     def local_coordinates(self, xy) -> tuple[np.ndarray | float, np.ndarray | float]:
         """(s, d) of a point or an (M, 2) array of points [m]."""
+        if isinstance(xy, tuple) and len(xy) == 2 or isinstance(xy, np.ndarray) and xy.shape == (2,):
+            return self._project_xy(*point_xy(xy))
         s, d, _ = self.project(xy)
         if np.ndim(s) == 0:
             return float(s), float(d)
