@@ -45,19 +45,30 @@ class RollingGoal:
         self._index = max(self._index, nearest)
         return self._index
 
+    def _first_outside(self, i: int, xy: np.ndarray, chunk: int = 128) -> int | None:
+        """Offset from route point i of the first point farther than the radius from xy, or None.
+        Searched a chunk at a time: it is usually within the first radius / spacing points, and
+        this runs every SUMO step."""
+        points = self._points
+        for lo in range(i, len(points), chunk):
+            ahead = points[lo:lo + chunk]
+            outside = np.flatnonzero(np.hypot(ahead[:, 0] - xy[0], ahead[:, 1] - xy[1]) > self.radius)
+            if len(outside):
+                return lo - i + int(outside[0])
+        return None
+
     def update(self, state: AgentState) -> PointGoal:
         """The goal for the ego now: the last route point still within the radius, or the final goal."""
         xy = np.asarray(state.position, dtype=float)
         i = self._progress(xy)
-        ahead = self._points[i:]
-        outside = np.nonzero(np.hypot(ahead[:, 0] - xy[0], ahead[:, 1] - xy[1]) > self.radius)[0]
+        first = self._first_outside(i, xy)
         # The route's end is the goal only once the whole rest of the route is in view: a route
         # that loops back past its end (a roundabout, a block) brings the end point within the
         # radius long before the ego gets there, and aiming at it then cuts the loop short.
-        if len(outside) == 0:
+        if first is None:
             self.goal = self.final_goal
             return self.goal
-        j = i + max(int(outside[0]) - 1, 0)
+        j = i + max(first - 1, 0)
         point = self._points[j]
         if self.goal is self.final_goal or np.hypot(*(self.goal.point - point)) > 1.0:
             self.goal = PointGoal(point=point, radius=self.goal_radius, name=f"route@{self._s[j]:.0f}m")
