@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from igp2_sumo.core.trajectory import Trajectory, _gradient, _wrap
+from igp2_sumo.core.trajectory import Trajectory, _gradient_steps, _steps, _wrap
 
 ELEMENTS = ("time", "jerk_lon", "jerk_lat", "curvature", "safety")
 
@@ -77,15 +77,26 @@ def _integral(values: np.ndarray, coords: np.ndarray) -> float:
 
 def _smoothness(t, x, y, heading, speed, acc) -> dict:
     """The jerk and curvature elements on (resampled) arrays: `Trajectory.jerk`, `.lateral_jerk`
-    and `.curvature` with the heading unwrapped once, the same operations in the same order."""
+    and `.curvature` with the heading unwrapped once and the time steps taken once, the same
+    operations in the same order."""
+    if len(t) < 2:
+        return {"jerk_lon": 0.0, "jerk_lat": 0.0, "curvature": 0.0}
     unwrapped = np.unwrap(heading)
-    arc = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
-    lateral = speed * _gradient(unwrapped, t)
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(x[1:] - x[:-1], y[1:] - y[:-1]))])
+    by_t = _steps(t)
+    by_s = _steps(arc)
+    dt, ds = by_t[0], by_s[0]
+    lateral = speed * _gradient_steps(unwrapped, by_t)
     return {
-        "jerk_lon": _integral(np.abs(_gradient(acc, t)), t),
-        "jerk_lat": _integral(np.abs(_gradient(lateral, t)), t),
-        "curvature": _integral(np.abs(_gradient(unwrapped, arc)), arc),
+        "jerk_lon": _integral_steps(np.abs(_gradient_steps(acc, by_t)), dt),
+        "jerk_lat": _integral_steps(np.abs(_gradient_steps(lateral, by_t)), dt),
+        "curvature": _integral_steps(np.abs(_gradient_steps(unwrapped, by_s)), ds),
     }
+
+
+def _integral_steps(values: np.ndarray, steps: np.ndarray) -> float:
+    """`_integral` (len(values) >= 2) with np.diff(coords) given."""
+    return float(np.sum(0.5 * (values[1:] + values[:-1]) * steps))
 
 
 def reward(trajectory: Trajectory, weights: RewardWeights = RewardWeights(),

@@ -22,10 +22,23 @@ def _gradient(values: np.ndarray, coords: np.ndarray) -> np.ndarray:
     """d values / d coords, robust to 1 or 2 samples and repeated coordinates."""
     if len(values) < 2:
         return np.zeros_like(values)
-    dc = np.diff(coords)
-    dv = np.diff(values)
+    return _gradient_steps(values, _steps(coords))
+
+
+def _steps(coords: np.ndarray) -> tuple:
+    """(np.diff(coords), where it is usable as a divisor, the divisor): `_gradient`'s part that
+    only depends on the coordinates, for several gradients over the same ones."""
+    dc = coords[1:] - coords[:-1]
+    ok = np.abs(dc) > 1e-9
+    return dc, ok, np.where(ok, dc, 1.0)
+
+
+def _gradient_steps(values: np.ndarray, steps: tuple) -> np.ndarray:
+    """`_gradient` (len(values) >= 2) with the coordinates' `_steps`."""
+    _, ok, divisor = steps
+    dv = values[1:] - values[:-1]
     with np.errstate(divide="ignore", invalid="ignore"):
-        seg = np.where(np.abs(dc) > 1e-9, dv / np.where(np.abs(dc) > 1e-9, dc, 1.0), 0.0)
+        seg = np.where(ok, dv / divisor, 0.0)
     out = np.empty_like(values)
     out[0] = seg[0]
     out[-1] = seg[-1]
