@@ -756,3 +756,43 @@ def test_conservative_give_way_waits_for_priority_cars_but_not_for_ones_waiting_
     assert "N_in_0" in left.priority_lanes                 # the opposite straight goes before our left turn
     assert monitor.must_wait_observed(np.array([on_n]), np.array([8.0]))       # oncoming
     assert not monitor.must_wait_observed(np.array([on_n]), np.array([0.0]))   # waiting at its own line
+
+
+# -- plain-float geometry gives Polyline's values bit for bit -----------------------------------
+def test_point_at_and_the_one_point_projection_are_polylines_own(maps):
+    from igp2_sumo.planlibrary.paths import point_at
+    from igp2_sumo.recognition.astar import _project_xy
+
+    rng = np.random.default_rng(5)
+    for road_map in maps.values():
+        for lane in list(road_map.lanes.values())[:60]:
+            line = lane.centre
+            for s in np.concatenate([rng.uniform(-1.0, line.length + 1.0, 8), line.s]):
+                want = line.position(float(s))
+                assert point_at(line, float(s)) == (want[0], want[1])
+            lo, hi = line.points.min(axis=0) - 10.0, line.points.max(axis=0) + 10.0
+            for xy in np.vstack([rng.uniform(lo, hi, (8, 2)), line.points]):
+                s, d, dist = line.project(xy)
+                assert _project_xy(line, float(xy[0]), float(xy[1])) == (float(s), float(d), float(dist))
+
+
+def test_open_loop_speeds_meet_their_definition_bit_for_bit():
+    from igp2_sumo.planlibrary.speed_profile import braking_envelope, open_loop_speeds
+
+    rng = np.random.default_rng(11)
+    for _ in range(300):
+        n = int(rng.integers(1, 60))
+        s = np.cumsum(rng.uniform(0.0, 2.0, n))
+        target = rng.uniform(0.0, 20.0, n)
+        v0, acc, dec = float(rng.uniform(0, 25)), float(rng.uniform(0.5, 4)), float(rng.uniform(0.5, 5))
+        env = list(target)
+        for i in range(n - 2, -1, -1):
+            env[i] = min(env[i], math.sqrt(env[i + 1] ** 2 + 2.0 * dec * max(s[i + 1] - s[i], 0.0)))
+        v = [v0]
+        for i in range(1, n):
+            ds = max(s[i] - s[i - 1], 0.0)
+            up = math.sqrt(v[-1] ** 2 + 2.0 * acc * ds)
+            down = math.sqrt(max(v[-1] ** 2 - 4.0 * dec * ds, 0.0))
+            v.append(min(up, max(env[i], down)))
+        assert braking_envelope(s, target, dec).tolist() == env
+        assert open_loop_speeds(s, target, v0, acc, dec).tolist() == v

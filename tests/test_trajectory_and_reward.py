@@ -302,3 +302,61 @@ def test_first_collision_finds_the_first_time_step_and_vehicle():
     assert first_collision(ego_xy, ego_h, L, W, others_xy[[2]], others_h[[2]], np.full(1, L), np.full(1, W)) is None
     assert first_collision(ego_xy, ego_h, L, W, np.zeros((0, steps, 2)), np.zeros((0, steps)), np.zeros(0),
                            np.zeros(0)) is None
+
+
+# -- the cheaper forms give the reference values bit for bit ------------------------------------
+def _reference_reward_elements(traj: Trajectory, weights: RewardWeights = RewardWeights()) -> list:
+    """The reward's jerk and curvature elements as defined: on `Trajectory.sample` at the
+    resolution, through the Trajectory's derived kinematics."""
+    coarse = traj
+    if traj.duration > 2 * weights.resolution and len(traj) > 2:
+        times = np.arange(traj.t[0], traj.t[-1] + 1e-9, weights.resolution)
+        if times[-1] < traj.t[-1] - 1e-9:
+            times = np.append(times, traj.t[-1])
+        coarse = traj.sample(times)
+
+    def integral(values, coords):
+        return 0.0 if len(values) < 2 else float(np.sum(0.5 * (values[1:] + values[:-1]) * np.diff(coords)))
+
+    return [("time", traj.duration), ("jerk_lon", integral(np.abs(coarse.jerk), coarse.t)),
+            ("jerk_lat", integral(np.abs(coarse.lateral_jerk), coarse.t)),
+            ("curvature", integral(np.abs(coarse.curvature), coarse.arc_length)), ("safety", 0.0)]
+
+
+def test_reward_elements_are_those_of_the_resampled_trajectory_bit_for_bit():
+    rng = np.random.default_rng(7)
+    for k in range(400):
+        n = int(rng.integers(1, 80))
+        t = np.cumsum(rng.choice([0.0, 0.1, 0.7], n))          # repeated times included
+        traj = Trajectory(t, np.cumsum(rng.normal(0, 1, n)), np.cumsum(rng.normal(0, 1, n)),
+                          rng.uniform(-4, 4, n), rng.uniform(0, 15, n), rng.normal(0, 2, n))
+        assert list(reward(traj).elements.items()) == _reference_reward_elements(traj), k
+
+
+def test_trajectory_operations_return_read_only_arrays_they_own():
+    a = straight(10.0, 2.0)
+    b = straight(10.0, 2.0, t0=2.0, start=(20.0, 0.0))
+    for traj in (a.concat(b), a.sample(np.array([0.0, 0.5, 1.0])), a.shifted(1.0), a.slice(0.5, 1.5)):
+        for name in ("t", "x", "y", "heading", "speed", "acceleration"):
+            arr = getattr(traj, name)
+            assert arr.dtype == float and arr.ndim == 1 and not arr.flags.writeable
+    times = np.array([0.0, 1.0])
+    a.sample(times)
+    assert times.flags.writeable                     # the caller's array is left alone
+
+
+def test_trajectory_along_is_from_path_of_the_path_points():
+    from igp2_sumo.map.polyline import Polyline
+    from igp2_sumo.planlibrary.speed_profile import trajectory_along
+
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        path = Polyline(np.cumsum(rng.uniform(0.2, 1.5, (int(rng.integers(2, 40)), 2)), axis=0))
+        for _ in range(3):                              # the same path again: its samples are reused
+            speeds = rng.uniform(0.0, 12.0, len(path.s))
+            got = trajectory_along(path, speeds, 4.0, Trajectory.from_path(path.points[:2], [1, 1]).dims)
+            s = np.concatenate([[0.0], path.s[(path.s > 1e-6) & (path.s < path.length - 1e-6)], [path.length]])
+            want = Trajectory.from_path(path.position(s), np.interp(s, path.s, speeds), t0=4.0,
+                                        heading=np.array(path.heading_at(np.minimum(s, path.length - 1e-6))))
+            for name in ("t", "x", "y", "heading", "speed", "acceleration"):
+                assert getattr(got, name).tobytes() == getattr(want, name).tobytes()
