@@ -191,8 +191,10 @@ def from_goal_recognition(frame: Frame, road_map: RoadMap, results: dict, dt: fl
                 if trajectory is None or weight <= 0.0:
                     continue
                 xy, heading, speed = _grid_rows(trajectory, frame.time, dt, steps)
+                # (not getattr(goal, "name", str(goal)): that formats the goal's repr every time)
+                name = goal.name if hasattr(goal, "name") else str(goal)
                 rows.append(Hypothesis(agent.agent_id, 1.0 if map_only else float(weight), xy, heading, speed,
-                                       goal=getattr(goal, "name", str(goal)), maneuver=str(maneuver)))
+                                       goal=name, maneuver=str(maneuver)))
         if not rows:
             rows = list(cvel.hypotheses[i])
         hypotheses.append(tuple(rows))
