@@ -526,3 +526,36 @@ def test_goals_whose_weight_cannot_matter_are_not_smoothed_and_the_posteriors_st
                             skipped += 1
                             assert g.posterior == 0.0 and not g.predictions and "negligible" in g.reason
     assert skipped > 0
+
+
+def test_a_piece_a_few_centimetres_off_a_solved_one_is_taken_from_that_solve(recordings):
+    """A vehicle creeping in a queue starts its plans a few cm closer to the line each call:
+    within `near_arc` of a solved piece (and the same rounded speeds and times) the solve is
+    reused; with near_arc = 0 only exact keys are and it is solved again."""
+    from igp2_sumo.core.trajectory import Trajectory
+    from igp2_sumo.recognition.astar import completion, multi_goal_search
+    from igp2_sumo.recognition.goal_recognition import PiecewiseSmoother, _Clock
+
+    rec = recordings["s3"]
+    recogniser = GoalRecogniser(rec.road_map)
+    ctx = DrivingContext(rec.road_map, recognition_maneuver_params())
+    agent = agent_at(rec, "V1", 1.5)
+    lane = rec.road_map.lane(agent.lane_id)
+    start = completion(ManeuverKind.LANE_FOLLOW, agent.state, lane, ctx)
+    plans = [r.plans[0] for r in multi_goal_search(start, recogniser.goals_for(agent, lane), ctx) if r.plans]
+
+    def crept(traj, by):
+        x, y = np.array(traj.x), np.array(traj.y)
+        x[0] -= by * math.cos(traj.heading[0])
+        y[0] -= by * math.sin(traj.heading[0])
+        return Trajectory(traj.t, x, y, traj.heading, traj.speed, traj.acceleration, traj.dims)
+
+    for near, expect_new in ((0.05, False), (0.0, True)):
+        pieces = PiecewiseSmoother(recogniser.smoother, near_arc=near)
+        first = [pieces.smooth(plan.trajectory, plan.boundaries)[0] for plan in plans]
+        clock = _Clock()
+        again = [pieces.smooth(crept(plan.trajectory, 0.02), plan.boundaries, clock)[0] for plan in plans]
+        assert (clock.smoothings > 0) == expect_new
+        if not expect_new:
+            for a, b in zip(first, again):
+                assert np.array_equal(a.speed, b.speed) and np.array_equal(a.t, b.t)

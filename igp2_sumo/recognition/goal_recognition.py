@@ -39,7 +39,9 @@ algorithm above:
   same roads) is not smoothed again (`PiecewiseSmoother`); when the vehicle keeps to last
   call's smoothed plan, that plan is carried on from where the vehicle is (`reanchor`). Pieces
   also end where a standstill ends (a wait at a line): the departure from the line comes back
-  whatever the wait lasted.
+  whatever the wait lasted. A piece within 5 cm of a solved one (every relative arc length;
+  speed targets and relative times to the key's 0.01 rounding) takes that solve: a vehicle
+  creeping in a queue and rounding flips of sub-millimetre noise (`PiecewiseSmoother.near_arc`).
 - Goals whose weight cannot matter are not smoothed (`negligible_weight`): a maneuver
   hypothesis' goals are smoothed in the order of their most optimistic weight (open-loop
   time, no jerk or curvature cost), and the rest is left when, together, they could not reach
@@ -435,19 +437,51 @@ class PiecewiseSmoother:
     junction line, a fixed place on the map, at a speed the targets set: the same pieces come
     back for the same plan at the next planning steps, for the plans to other goals that share
     them and for other vehicles on the same roads; mostly only the first piece (from the
-    vehicle's current state) is new."""
+    vehicle's current state) is new. A piece whose key misses but whose rounded relative arc
+    lengths are within `near_arc` [m] of a solved piece's, and whose rounded speed targets and
+    relative times are within `near_value` (one rounding step), with the same start-speed key,
+    end flag and number of samples, takes that solve (a vehicle creeping a few cm in a queue;
+    noise flipping a rounding). Only real solves are candidates, so matches do not chain."""
 
     def __init__(self, smoother: VelocitySmoother, lookahead: float = 15.0, speed_step: float = 0.5,
-                 first_speed_step: float = 0.01, size: int = 6000):
+                 first_speed_step: float = 0.01, size: int = 6000, near_arc: float = 0.05,
+                 near_value: float = 0.011):
         self.smoother = smoother
         self.lookahead = lookahead
         self.speed_step = speed_step
         self.first_speed_step = first_speed_step
         self.memo = _LRU(size)
         self.decay = smoothing_decay(smoother.params)
+        # a piece within near_arc [m] of a solved one in every relative arc length, and within
+        # near_value (one rounding step: 0.01 m/s, 0.01 s) in every speed target and relative
+        # time, with the same start speed key, is taken from that solve (0: exact keys only)
+        self.near_arc = near_arc
+        self.near_value = near_value
+        self._solved: dict = {}           # (v key, last, samples) -> [(key, arc, speeds, times)] of real solves
 
     def clear(self) -> None:
         self.memo.clear()
+        self._solved.clear()
+
+    def _near(self, shape, arc: np.ndarray, speeds: np.ndarray, times: np.ndarray):
+        """A solved piece's memo entry close to this one (see `near_arc`), else None. Only
+        pieces that were solved are candidates, so near matches do not chain into a drift."""
+        found = self._solved.get(shape)
+        if not found:
+            return None
+        alive = []
+        hit = None
+        for entry in found:
+            value = self.memo.get(entry[0])
+            if value is None:
+                continue                  # evicted from the memo
+            alive.append(entry)
+            if (hit is None and np.max(np.abs(entry[1] - arc)) <= self.near_arc
+                    and (len(speeds) == 0 or np.max(np.abs(entry[2] - speeds)) <= self.near_value)
+                    and np.max(np.abs(entry[3] - times)) <= self.near_value):
+                hit = value
+        found[:] = alive
+        return hit
 
     def _piece_end(self, arc: np.ndarray, kappa2: np.ndarray, cut: int, a_max: float) -> int:
         """Last sample a piece ending at `cut` is solved with: `lookahead` [m] beyond it, and
@@ -512,9 +546,18 @@ class PiecewiseSmoother:
             v_key = round(v0 / step_) * step_
             piece = slice(start, end + 1)
             t_rel = traj.t[piece] - traj.t[start]
-            key = (round(v_key, 6), cut == n - 1, np.round(arc[piece] - arc[start], 2).tobytes(),
-                   np.round(traj.speed[start + 1:end + 1], 2).tobytes(), np.round(t_rel, 2).tobytes())
+            r_arc = np.round(arc[piece] - arc[start], 2)
+            r_speed = np.round(traj.speed[start + 1:end + 1], 2)
+            r_t = np.round(t_rel, 2)
+            key = (round(v_key, 6), cut == n - 1, r_arc.tobytes(), r_speed.tobytes(), r_t.tobytes())
             hit = self.memo.get(key)
+            shape = (key[0], key[1], len(r_arc))
+            if hit is None and self.near_arc > 0:
+                hit = self._near(shape, r_arc, r_speed, r_t)
+                if hit is not None:
+                    self.memo.put(key, hit)   # an alias: the next exact lookup finds it
+            elif hit is not None:
+                self.memo.move_to_end(key)
             if hit is None:
                 speeds = np.array(traj.speed[piece], dtype=float)
                 speeds[0] = v_key
@@ -523,8 +566,9 @@ class PiecewiseSmoother:
                 smoothed, status = _smooth(self.smoother, sub, 1, clock)
                 hit = (np.array(smoothed.t), np.array(smoothed.speed), np.array(smoothed.acceleration), status)
                 self.memo.put(key, hit)
+                if self.near_arc > 0:
+                    self._solved.setdefault(shape, []).append((key, r_arc, r_speed, r_t))
             else:
-                self.memo.move_to_end(key)
                 if clock is not None:
                     clock.smoothings_reused += 1
             ht, hv, ha, status = hit
