@@ -262,22 +262,33 @@ class BehaviourDetector:
     def _lane_behaviours(self, agent, traj, now) -> list[Behaviour]:
         p = self.params
         rm = self.road_map
-        t = np.asarray(traj.t, dtype=float)
-        if len(t) == 0:
+        t_array = np.asarray(traj.t, dtype=float)
+        if len(t_array) == 0:
             return []
+        t = t_array.tolist()          # plain floats: the same arithmetic, no numpy scalars per sample
+        n = len(t)
         # Samples every sample_dt along the history (plus the newest), with the lane each is on.
         chosen, last = [], -math.inf
-        for k in range(len(t)):
-            if t[k] - last >= p.sample_dt - 1e-9 or k == len(t) - 1:
+        step = p.sample_dt - 1e-9
+        for k in range(n):
+            if t[k] - last >= step or k == n - 1:
                 chosen.append(k)
                 last = t[k]
         lanes = []
+        cache = self._lanes.setdefault(agent.agent_id, {})
+        rm_lanes = rm.lanes
         for k in chosen:
-            lane = self._lane_at(agent.agent_id, t[k], traj.x[k], traj.y[k], traj.heading[k])
-            if k == len(t) - 1 and agent.lane_id in rm.lanes:
-                lane = rm.lanes[agent.lane_id]      # the observed lane beats the geometric guess
-                self._lanes.setdefault(agent.agent_id, {})[round(float(t[k]), 3)] = lane.id
-            lanes.append((float(t[k]), lane))
+            time_k = t[k]
+            if k == n - 1 and agent.lane_id in rm_lanes:
+                lane = rm_lanes[agent.lane_id]      # the observed lane beats the geometric guess
+                cache[round(time_k, 3)] = lane.id
+            else:
+                lane_id = cache.get(round(time_k, 3), _MISSING)
+                if lane_id is _MISSING:
+                    lane = self._lane_at(agent.agent_id, t_array[k], traj.x[k], traj.y[k], traj.heading[k])
+                else:
+                    lane = rm_lanes.get(lane_id) if lane_id is not None else None
+            lanes.append((time_k, lane))
         out: list[Behaviour] = []
         previous = None       # (time, lane) of the last sample on a lane
         for time_k, lane in lanes:
@@ -325,6 +336,9 @@ class BehaviourDetector:
                 return None
             return Behaviour("entered_road", ta, tb, f"entered {b.edge_id} at t = {tb:.1f} s", {"edge": b.edge_id})
         return None
+
+
+_MISSING = object()
 
 
 def _side(lane, road_map) -> str:
@@ -401,10 +415,36 @@ def _top_trajectories(result, gi: int, n: int = 2, spacing: float = 0.5) -> list
     out = []
     for weight, k in result.top_predictions(gi, n):
         t = np.asarray(k.trajectory.t, dtype=float)
-        idx = np.unique(np.append(np.searchsorted(t, np.arange(t[0], t[-1], spacing)).clip(0, len(t) - 1),
-                                  len(t) - 1))
+        last = len(t) - 1
+        # The sample indices, clipped to the last one, sorted and without repeats, then the last.
+        idx, previous = [], -1
+        for i in np.searchsorted(t, np.arange(t[0], t[-1], spacing)).tolist():
+            i = last if i > last else i
+            if i != previous:
+                idx.append(i)
+                previous = i
+        if previous != last:
+            idx.append(last)
+        m = len(idx)
+        both = _round2(np.concatenate((np.asarray(k.trajectory.x, dtype=float)[idx],
+                                       np.asarray(k.trajectory.y, dtype=float)[idx])))
         out.append({"weight": _r(weight), "macro_actions": list(k.macro_actions),
-                    "xy": [[round(float(k.trajectory.x[i]), 2), round(float(k.trajectory.y[i]), 2)] for i in idx]})
+                    "xy": [[x, y] for x, y in zip(both[:m], both[m:])]})
+    return out
+
+
+def _round2(values: np.ndarray) -> list[float]:
+    """[round(float(v), 2) for v in values], vectorised. rint(100 v) / 100 is Python's round except
+    where 100 v, rounded to a double, lies at a half (Python rounds the exact v) or is not finite;
+    those few take Python's round. The division gives the double nearest k / 100, as round does."""
+    scaled = values * 100.0
+    out = (np.rint(scaled) / 100.0).tolist()
+    frac = scaled - np.floor(scaled)
+    doubtful = ~(np.abs(frac - 0.5) > 1e-6) | ~(np.abs(scaled) < 1e12)
+    if doubtful.any():
+        plain = values.tolist()
+        for i in np.flatnonzero(doubtful).tolist():
+            out[i] = round(plain[i], 2)
     return out
 
 
