@@ -189,6 +189,8 @@ class BehaviourDetector:
         if len(t) < 2:
             return out
         where = self._where(agent)
+        # Plain floats: the same comparisons and texts as with the arrays' numpy scalars, faster.
+        t, v, t_all, v_all = t.tolist(), v.tolist(), t_all.tolist(), v_all.tolist()
         # Largest drop v_i - v_j with i < j, and largest rise.
         best_drop, drop = 0.0, None
         best_rise, rise = 0.0, None
@@ -882,6 +884,10 @@ def render_text(record: dict) -> str:
 
 
 # -- the run hook ------------------------------------------------------------------------------
+# json.dumps(record, allow_nan=False) without the check for circular references (a record is a tree).
+_ENCODER = json.JSONEncoder(allow_nan=False, check_circular=False)
+
+
 class ExplanationWriter:
     """Run hook: writes explanations.jsonl and explanations.md into the run folder, step by step."""
 
@@ -921,7 +927,7 @@ class ExplanationWriter:
         tree = getattr(result, "root", None)
         record = self.explainer.step(now, frame, report, tree)
         with open(self.out_dir / JSONL_NAME, "a") as handle:
-            handle.write(json.dumps(record, allow_nan=False) + "\n")
+            handle.write(_ENCODER.encode(record) + "\n")
         with open(self.out_dir / MD_NAME, "a") as handle:
             handle.write(render_markdown(record) + "\n")
         self.records += 1
