@@ -276,24 +276,33 @@ class BehaviourDetector:
             if t[k] - last >= step or k == n - 1:
                 chosen.append(k)
                 last = t[k]
-        lanes = []
         cache = self._lanes.setdefault(agent.agent_id, {})
         rm_lanes = rm.lanes
-        for k in chosen:
-            time_k = t[k]
+
+        def lane_of(k):
             if k == n - 1 and agent.lane_id in rm_lanes:
                 lane = rm_lanes[agent.lane_id]      # the observed lane beats the geometric guess
-                cache[round(time_k, 3)] = lane.id
-            else:
-                lane_id = cache.get(round(time_k, 3), _MISSING)
-                if lane_id is _MISSING:
-                    lane = self._lane_at(agent.agent_id, t_array[k], traj.x[k], traj.y[k], traj.heading[k])
-                else:
-                    lane = rm_lanes.get(lane_id) if lane_id is not None else None
-            lanes.append((time_k, lane))
+                cache[round(t[k], 3)] = lane.id
+                return lane
+            lane_id = cache.get(round(t[k], 3), _MISSING)
+            if lane_id is _MISSING:
+                return self._lane_at(agent.agent_id, t_array[k], traj.x[k], traj.y[k], traj.heading[k])
+            return rm_lanes.get(lane_id) if lane_id is not None else None
+
+        # Only samples in the window can be events; before it, only the last sample on a lane
+        # matters (what the first one in the window is compared with).
+        first = len(chosen)
+        while first > 0 and t[chosen[first - 1]] >= now - p.window - 1e-9:
+            first -= 1
         out: list[Behaviour] = []
         previous = None       # (time, lane) of the last sample on a lane
-        for time_k, lane in lanes:
+        for j in range(first - 1, -1, -1):
+            lane = lane_of(chosen[j])
+            if lane is not None:
+                previous = (t[chosen[j]], lane)
+                break
+        for k in chosen[first:]:
+            time_k, lane = t[k], lane_of(k)
             if lane is None:
                 continue
             if previous is not None and previous[1] is not lane and time_k >= now - p.window - 1e-9:
