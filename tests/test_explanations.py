@@ -167,3 +167,21 @@ def test_no_explanations_flag(tmp_path):
     assert result.returncode in (0, 1), result.stderr
     assert (out / "summary.json").exists() and not (out / "explanations.jsonl").exists()
     assert cli("explain", str(out), timeout=60).returncode == 2
+
+
+def test_predicted_paths_are_rounded_exactly_as_pythons_round():
+    """The vectorised rounding of the drawn paths gives round(float(v), 2) value for value,
+    also at halves, where 100 v rounded to a double lands on a half, at -0.0 and for large values."""
+    import numpy as np
+
+    from igp2_sumo.experiments.explanations import _round2
+
+    rng = np.random.default_rng(7)
+    plain = rng.uniform(-500.0, 500.0, 20000)
+    halves = (np.round(plain * 100.0) + 0.5) / 100.0
+    values = np.concatenate([plain, halves, np.nextafter(halves, np.inf), np.nextafter(halves, -np.inf),
+                             [0.0, -0.0, -0.001, 0.005, 0.015, 0.125, 2.675, -2.675, 1.005, 1e13, -3e14]])
+    got = _round2(values)
+    expected = [round(float(v), 2) for v in values]
+    assert [repr(v) for v in got] == [repr(v) for v in expected]
+    assert all(type(v) is float for v in got)
