@@ -759,21 +759,18 @@ def test_conservative_give_way_waits_for_priority_cars_but_not_for_ones_waiting_
 
 
 # -- plain-float geometry gives Polyline's values bit for bit -----------------------------------
-def test_point_at_and_the_one_point_projection_are_polylines_own(maps):
-    from igp2_sumo.planlibrary.paths import point_at
-    from igp2_sumo.recognition.astar import _project_xy
-
+def test_plain_float_position_and_projection_are_polylines_own(maps):
     rng = np.random.default_rng(5)
     for road_map in maps.values():
         for lane in list(road_map.lanes.values())[:60]:
             line = lane.centre
             for s in np.concatenate([rng.uniform(-1.0, line.length + 1.0, 8), line.s]):
                 want = line.position(float(s))
-                assert point_at(line, float(s)) == (want[0], want[1])
+                assert line.position_xy(float(s)) == (want[0], want[1])
             lo, hi = line.points.min(axis=0) - 10.0, line.points.max(axis=0) + 10.0
             for xy in np.vstack([rng.uniform(lo, hi, (8, 2)), line.points]):
                 s, d, dist = line.project(xy)
-                assert _project_xy(line, float(xy[0]), float(xy[1])) == (float(s), float(d), float(dist))
+                assert line.project_xy(float(xy[0]), float(xy[1])) == (float(s), float(d), float(dist))
 
 
 def test_open_loop_speeds_meet_their_definition_bit_for_bit():

@@ -134,16 +134,17 @@ class Polyline:
 
     def _plain_geometry(self):
         """Per-segment (start x, start y, unit x, unit y, length), the s of every point and the
-        segment headings, as Python floats (built on the first `locate`)."""
+        segment headings, as Python floats (built on the first plain-float query)."""
         start, direction = self._seg_start, self._seg_dir
         segments = tuple(zip(start[:, 0].tolist(), start[:, 1].tolist(), direction[:, 0].tolist(),
                              direction[:, 1].tolist(), self._seg_len.tolist()))
         plain = self._plain = (segments, self.s.tolist(), self._seg_heading.tolist())
         return plain
 
-    def _project_xy(self, x: float, y: float) -> tuple[float, float]:
-        """(s, d) of one point as `project` computes them (first and last segments extended,
-        the same float operations on the segments, first nearest segment), in plain floats."""
+    def project_xy(self, x: float, y: float) -> tuple[float, float, float]:
+        """`project` of one point (x, y) given as Python floats: (s [m], d [m], distance [m]), with
+        the first and last segments extended and the first nearest segment, by the same float
+        operations on the segments (the same floats come out)."""
         plain = self._plain
         if plain is None:
             plain = self._plain_geometry()
@@ -167,7 +168,19 @@ class Polyline:
             if gap2 < best_gap2 or best < 0:
                 best_gap2, best, best_t = gap2, i, tc
                 best_rx, best_ry, best_ux, best_uy = rx, ry, ux, uy
-        return s_at[best] + best_t, best_ux * best_ry - best_uy * best_rx
+        return s_at[best] + best_t, best_ux * best_ry - best_uy * best_rx, math.sqrt(best_gap2)
+
+    def position_xy(self, s: float) -> tuple[float, float]:
+        """`position(s)` of one arc length [m] (d = 0) as Python floats: the same segment (the
+        last one starting at or before s, clamped) and the same operations."""
+        plain = self._plain
+        if plain is None:
+            plain = self._plain_geometry()
+        segments, s_at, _ = plain
+        i = min(max(bisect_right(s_at, s) - 1, 0), len(segments) - 1)
+        sx, sy, ux, uy, _ = segments[i]
+        along = s - s_at[i]
+        return (sx + along * ux) + 0.0 * -uy, (sy + along * uy) + 0.0 * ux
 
     def box(self) -> tuple[float, float, float, float]:
         """(min x, min y, max x, max y) [m] of the line's points."""
@@ -189,7 +202,8 @@ class Polyline:
     def local_coordinates(self, xy) -> tuple[np.ndarray | float, np.ndarray | float]:
         """(s, d) of a point or an (M, 2) array of points [m]."""
         if isinstance(xy, tuple) and len(xy) == 2 or isinstance(xy, np.ndarray) and xy.shape == (2,):
-            return self._project_xy(*point_xy(xy))
+            s, d, _ = self.project_xy(*point_xy(xy))
+            return s, d
         s, d, _ = self.project(xy)
         if np.ndim(s) == 0:
             return float(s), float(d)

@@ -7,7 +7,6 @@ it evenly, giving the reference path a maneuver hands to the controllers.
 
 from __future__ import annotations
 
-from bisect import bisect_right
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,41 +19,6 @@ from igp2_sumo.map.polyline import Polyline
 PATH_SPACING = 1.0
 
 
-#: id(polyline) -> (polyline, its segment table): kept with the line, so an id is not reused
-_SEGMENTS: dict = {}
-
-
-def segment_table(line: Polyline) -> tuple[tuple, list]:
-    """The line's segments as Python floats, ((start x, start y, unit x, unit y, length, s at
-    the start), ...), and the s of every point; computed from its points with the operations
-    `Polyline` uses for its own segment tables (the same floats), once per line."""
-    hit = _SEGMENTS.get(id(line))
-    if hit is not None and hit[0] is line:
-        return hit[1]
-    pts = line.points
-    vec = np.diff(pts, axis=0)
-    seg_len = np.hypot(vec[:, 0], vec[:, 1])
-    direction = vec / seg_len[:, None]
-    start = pts[:-1]
-    s_at = line.s.tolist()
-    table = (tuple(zip(start[:, 0].tolist(), start[:, 1].tolist(), direction[:, 0].tolist(),
-                       direction[:, 1].tolist(), seg_len.tolist(), s_at[:-1])), s_at)
-    if len(_SEGMENTS) > 20000:
-        _SEGMENTS.clear()
-    _SEGMENTS[id(line)] = (line, table)
-    return table
-
-
-def point_at(line: Polyline, s: float) -> tuple[float, float]:
-    """`line.position(s)` of one arc length [m] (on the line, d = 0) as Python floats: the same
-    segment (the last one starting at or before s, clamped) and the same operations."""
-    segments, s_at = segment_table(line)
-    i = min(max(bisect_right(s_at, s) - 1, 0), len(segments) - 1)
-    sx, sy, ux, uy, _, start = segments[i]
-    along = s - start
-    return (sx + along * ux) + 0.0 * -uy, (sy + along * uy) + 0.0 * ux
-
-
 def _slice_points(line: Polyline, s_start: float, s_end: float) -> np.ndarray:
     """`line.slice(s_start, s_end).points`, without building the Polyline (its segment tables are
     not needed here): the same points, repeated ones dropped the same way."""
@@ -63,7 +27,7 @@ def _slice_points(line: Polyline, s_start: float, s_end: float) -> np.ndarray:
     s1 = max(s0, min(s_end, length))
     ss = line.s
     inner = line.points[(ss > s0) & (ss < s1)]
-    pts = np.vstack([point_at(line, s0), inner, point_at(line, s1)])
+    pts = np.vstack([line.position_xy(s0), inner, line.position_xy(s1)])
     step = np.diff(pts, axis=0)
     moved = np.hypot(step[:, 0], step[:, 1]) > 1e-9
     if not moved.all():

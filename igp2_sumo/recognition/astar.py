@@ -45,7 +45,7 @@ from igp2_sumo.planlibrary.give_way import arrival_time, conflict_zone
 from igp2_sumo.planlibrary.macro_actions import MacroAction, MacroKind, applicable_macro_actions
 from igp2_sumo.planlibrary.maneuvers import (DrivingContext, Maneuver, ManeuverNotApplicable, follow_lane,
                                              lane_change, turn, visible_lanes)
-from igp2_sumo.planlibrary.paths import LaneSequence, segment_table
+from igp2_sumo.planlibrary.paths import LaneSequence
 from igp2_sumo.planlibrary.speed_profile import stationary
 
 
@@ -203,38 +203,12 @@ def completion(kind: ManeuverKind, state: AgentState, lane: Lane, context: Drivi
     return None
 
 
-def _project_xy(line, x: float, y: float) -> tuple[float, float, float]:
-    """`line.project` of one point (x, y) in plain floats: (s, d, distance) with the first and
-    last segments extended, the nearest segment the first of equals. The same operations in
-    the same order as the array version (a lane has a handful of segments; numpy's per-call
-    cost was most of the time)."""
-    segments = segment_table(line)[0]
-    last = len(segments) - 1
-    best = -1
-    best_d2 = best_t = best_rx = best_ry = best_ux = best_uy = best_s = 0.0
-    for i, (sx, sy, ux, uy, length, s_at) in enumerate(segments):
-        rx = x - sx
-        ry = y - sy
-        t = rx * ux + ry * uy
-        tc = t
-        if i > 0 and tc < 0.0:
-            tc = 0.0
-        if i < last and tc > length:
-            tc = length
-        ex = x - (sx + tc * ux)
-        ey = y - (sy + tc * uy)
-        d2 = ex * ex + ey * ey
-        if best < 0 or d2 < best_d2:
-            best, best_d2, best_t, best_rx, best_ry, best_ux, best_uy, best_s = i, d2, tc, rx, ry, ux, uy, s_at
-    return best_s + best_t, best_ux * best_ry - best_uy * best_rx, math.sqrt(best_d2)
-
-
 def _lane_at_end(maneuver: Maneuver, state: AgentState, road_map: RoadMap) -> Lane:
     """The lane (of those a maneuver drives) the vehicle is on at `state`."""
     best, best_score = None, math.inf
     x, y = float(state.position[0]), float(state.position[1])
     for lane in maneuver.lanes:
-        s, d, dist = _project_xy(lane.centre, x, y)
+        s, d, dist = lane.centre.project_xy(x, y)
         if s < -1.0 or s > lane.length + 1.0:
             continue
         dh = abs(wrap_angle(state.heading - lane.heading_at(min(max(s, 0.0), lane.length))))
