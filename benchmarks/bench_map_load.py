@@ -27,6 +27,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from igp2_sumo.map import RoadMap, wrap_angle  # noqa: E402
+from igp2_sumo.map.road_map import lane_score  # noqa: E402
 
 
 def netgenerate() -> str:
@@ -108,21 +109,8 @@ def kd_tree_best_lane(road_map: RoadMap, xy, heading, max_distance: float = 3.0)
     xy = np.asarray(xy, dtype=float)
     best, best_score = None, math.inf
     for lane in road_map._candidates(xy, max_distance):
-        s, d, dist, lane_heading = kd_tree_locate(lane.centre, xy)
-        if dist > max_distance:
-            continue
-        if dist > lane.width / 2:
-            score = dist + 10.0
-        elif 0.0 <= s <= lane.length and abs(d) <= lane.width / 2:
-            score = dist
-        else:
-            score = dist + 5.0
-        if heading is not None:
-            dh = abs(math.remainder(heading - lane_heading, math.tau))
-            if dh > math.pi / 2:
-                continue
-            score += 2.0 * dh
-        if score < best_score:
+        score = lane_score(*kd_tree_locate(lane.centre, xy), lane.width / 2, lane.length, heading, max_distance)
+        if score is not None and score < best_score:
             best, best_score = lane, score
     return best
 

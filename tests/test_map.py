@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 
 from conftest import OSM_NETWORKS, osm_network_paths, scenario_network
 from igp2_sumo.map import RoadMap, TurnDirection, wrap_angle
+from igp2_sumo.map.road_map import lane_score
 
 # (kind, lanes, seed, extra netgenerate options, pedestrians)
 NETGEN_SPECS = {
@@ -287,21 +288,8 @@ def scan_best_lane(road_map: RoadMap, xy, heading, max_distance: float = 3.0):
     """best_lane_at's ranking over every lane in lane order, first lowest score wins."""
     best, best_score = None, math.inf
     for lane in road_map.lanes.values():
-        s, d, dist, lane_heading = lane.centre.locate(xy)
-        if dist > max_distance:
-            continue
-        if dist > lane.width / 2:
-            score = dist + 10.0
-        elif 0.0 <= s <= lane.length and abs(d) <= lane.width / 2:
-            score = dist
-        else:
-            score = dist + 5.0
-        if heading is not None:
-            dh = abs(math.remainder(heading - lane_heading, math.tau))
-            if dh > math.pi / 2:
-                continue
-            score += 2.0 * dh
-        if score < best_score:
+        score = lane_score(*lane.centre.locate(xy), lane.width / 2, lane.length, heading, max_distance)
+        if score is not None and score < best_score:
             best, best_score = lane, score
     return best
 

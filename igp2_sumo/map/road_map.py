@@ -80,6 +80,28 @@ def _one_line(exc: BaseException) -> str:
     return text[0] if text else type(exc).__name__
 
 
+def lane_score(s: float, d: float, dist: float, lane_heading: float, half_width: float, length: float,
+               heading: float | None, max_distance: float) -> float | None:
+    """`best_lane_at`'s rank of one lane from a point's (s, d, distance, lane heading) on it (lower
+    is better; None: not a candidate). On the lane's strip, then only within its rounded end (the
+    point is past the lane's end, usually on the next lane), then merely nearby; plus twice the
+    heading difference [rad], lanes pointing the other way excluded."""
+    if dist > max_distance:
+        return None
+    if dist > half_width:
+        score = dist + 10.0
+    elif 0.0 <= s <= length and abs(d) <= half_width:
+        score = dist
+    else:
+        score = dist + 5.0
+    if heading is not None:
+        dh = abs(math.remainder(heading - lane_heading, math.tau))
+        if dh > math.pi / 2:
+            return None
+        score += 2.0 * dh
+    return score
+
+
 class RoadMap:
     """Lanes, connections, junctions and roundabouts of a SUMO network, with spatial queries."""
 
@@ -411,22 +433,9 @@ class RoadMap:
         for box2, (order, lane, centre, half_width, length, *_) in near:
             if box2 > (best_score + 1e-6) ** 2:
                 break
-            s, d, dist, lane_heading = centre.locate_xy(x, y)
-            if dist > max_distance:
+            score = lane_score(*centre.locate_xy(x, y), half_width, length, heading, max_distance)
+            if score is None:
                 continue
-            # Rank: on the lane's strip, then only within its rounded end (the point is past
-            # the lane's end, usually on the next lane), then merely nearby.
-            if dist > half_width:
-                score = dist + 10.0
-            elif 0.0 <= s <= length and abs(d) <= half_width:
-                score = dist
-            else:
-                score = dist + 5.0
-            if heading is not None:
-                dh = abs(math.remainder(heading - lane_heading, math.tau))
-                if dh > math.pi / 2:
-                    continue
-                score += 2.0 * dh
             if score < best_score or (score == best_score and order < best_order):
                 best, best_score, best_order = lane, score, order
         return best
