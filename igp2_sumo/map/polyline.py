@@ -13,6 +13,10 @@ from bisect import bisect_right
 
 import numpy as np
 
+_MISSING = object()
+#: values kept per line by `Polyline.cached` before they are dropped
+MEMO_LIMIT = 256
+
 
 def point_xy(xy) -> tuple[float, float]:
     """A point given as a 2-sequence or a (2,) array, as two Python floats."""
@@ -27,7 +31,7 @@ class Polyline:
     """An immutable polyline of (N, 2) points [m] with vectorised projection."""
 
     __slots__ = ("points", "s", "length", "_seg_start", "_seg_vec", "_seg_len", "_seg_dir",
-                 "_seg_heading", "_box", "_plain")
+                 "_seg_heading", "_box", "_plain", "_memo")
 
     def __init__(self, points: np.ndarray):
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
@@ -56,6 +60,20 @@ class Polyline:
         self._seg_heading = np.arctan2(vec[:, 1], vec[:, 0])
         self._box = None
         self._plain = None
+        self._memo = None
+
+    def cached(self, key, build):
+        """A value derived from this line, built by `build()` once per key and kept with the line
+        (lines are immutable): e.g. the speed-independent samples of a trajectory along it."""
+        memo = self._memo
+        if memo is None:
+            memo = self._memo = {}
+        hit = memo.get(key, _MISSING)
+        if hit is _MISSING:
+            if len(memo) >= MEMO_LIMIT:     # keys from continuous inputs (end points) must not pile up
+                memo.clear()
+            hit = memo[key] = build()
+        return hit
 
     def __len__(self) -> int:
         return len(self.points)

@@ -128,18 +128,16 @@ def leader_line(maneuver: Maneuver) -> Polyline:
     return line
 
 
-#: (lane ids, path end [m]) -> (lanes, tail points): maneuvers built from other start states along
-#: the same lanes to the same end point share the continuation of their leader lines
-_LEADER_TAILS: dict = {}
-
-
 def _leader_tail(lanes: tuple, end: np.ndarray) -> np.ndarray:
     """Centre-line points (M, 2) [m] continuing a path that ends at `end` along `lanes` (and on
     as a lane-follow would) for up to `LEADER_LOOKAHEAD` metres; cached on the exact inputs."""
-    key = (tuple(map(id, lanes)), float(end[0]), float(end[1]))
-    hit = _LEADER_TAILS.get(key)
-    if hit is not None and all(a is b for a, b in zip(hit[0], lanes)):
-        return hit[1]
+    # kept on the last lane's centre line: maneuvers built from other start states along the
+    # same lanes to the same end point share the continuation of their leader lines
+    key = ("leader tail", lanes, float(end[0]), float(end[1]))
+    return lanes[-1].centre.cached(key, lambda: _build_leader_tail(lanes, end))
+
+
+def _build_leader_tail(lanes: tuple, end: np.ndarray) -> np.ndarray:
     last = lanes[-1]
     chain = LaneSequence(lanes[:-1] + tuple(follow_lanes(last, LEADER_LOOKAHEAD)))
     s_end, _ = chain.local_coordinates(end)
@@ -148,9 +146,6 @@ def _leader_tail(lanes: tuple, end: np.ndarray) -> np.ndarray:
         pts = chain.points(s_end + 1.0, min(chain.length, s_end + LEADER_LOOKAHEAD))
         pts = pts[np.linalg.norm(pts - end, axis=1) > 0.5]
     pts.setflags(write=False)
-    if len(_LEADER_TAILS) > 5000:
-        _LEADER_TAILS.clear()
-    _LEADER_TAILS[key] = (lanes, pts)
     return pts
 
 

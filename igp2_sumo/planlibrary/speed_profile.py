@@ -95,18 +95,14 @@ def trajectory_along(path: Polyline, speeds: np.ndarray, t0: float, dims: Vehicl
     return Trajectory._along(x, y, ds, crawl, heading, v, t0, dims)
 
 
-#: (id(path), s_from, s_to) -> (path, its samples): kept with the path, so an id is not reused
-_SAMPLES: dict = {}
-
-
 def _path_samples(path: Polyline, s_from: float, s_to: float):
     """The speed-independent part of `trajectory_along` (arc lengths, points, their distances,
     headings) for one path and span, computed once: a maneuver's path is driven from many start
     speeds and times (A* templates, rollouts). Read-only arrays, shared by the trajectories."""
-    key = (id(path), s_from, s_to)
-    hit = _SAMPLES.get(key)
-    if hit is not None and hit[0] is path:
-        return hit[1]
+    return path.cached(("trajectory samples", s_from, s_to), lambda: _build_path_samples(path, s_from, s_to))
+
+
+def _build_path_samples(path: Polyline, s_from: float, s_to: float):
     mask = (path.s > s_from + 1e-6) & (path.s < s_to - 1e-6)
     s = np.concatenate([[s_from], path.s[mask], [s_to]])
     xy = np.asarray(path.position(s), dtype=float).reshape(-1, 2)
@@ -117,7 +113,4 @@ def _path_samples(path: Polyline, s_from: float, s_to: float):
     samples = (s, x, y, ds, crawl, heading)
     for arr in samples:
         arr.setflags(write=False)
-    if len(_SAMPLES) > 5000:
-        _SAMPLES.clear()
-    _SAMPLES[key] = (path, samples)
     return samples
