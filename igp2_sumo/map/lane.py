@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from igp2_sumo.map.memo import DerivedValueMemo
 from igp2_sumo.map.polyline import Polyline
 
 if TYPE_CHECKING:
@@ -78,8 +79,11 @@ class RightOfWay(enum.Enum):
 
 
 @dataclass(eq=False)
-class Connection:
-    """A link through a junction: from an incoming lane, via internal lanes, to an outgoing lane."""
+class Connection(DerivedValueMemo):
+    """A link through a junction: from an incoming lane, via internal lanes, to an outgoing lane.
+
+    Not changed once the map is loaded: `cached(key, build)` keeps values derived from it (its
+    conflict zone, the speed it can be driven at) with it."""
 
     from_lane: "Lane"
     to_lane: "Lane"
@@ -122,8 +126,11 @@ class LaneLink:
 
 
 @dataclass(eq=False)
-class Lane:
-    """A drivable SUMO lane: centre line, Frenet helpers, neighbours and links."""
+class Lane(DerivedValueMemo):
+    """A drivable SUMO lane: centre line, Frenet helpers, neighbours and links.
+
+    Not changed once the map is loaded: `cached(key, build)` keeps values derived from it (the
+    smoothed centre line of a lane chain starting here) with it."""
 
     id: str
     edge_id: str

@@ -13,9 +13,7 @@ from bisect import bisect_right
 
 import numpy as np
 
-_MISSING = object()
-#: values kept per line by `Polyline.cached` before they are dropped
-MEMO_LIMIT = 256
+from igp2_sumo.map.memo import DerivedValueMemo
 
 
 def point_xy(xy) -> tuple[float, float]:
@@ -27,8 +25,10 @@ def point_xy(xy) -> tuple[float, float]:
     return float(x), float(y)
 
 
-class Polyline:
-    """An immutable polyline of (N, 2) points [m] with vectorised projection."""
+class Polyline(DerivedValueMemo):
+    """An immutable polyline of (N, 2) points [m] with vectorised projection; `cached(key, build)`
+    keeps values derived from the line with it (e.g. the speed-independent samples of a
+    trajectory along it)."""
 
     __slots__ = ("points", "s", "length", "_seg_start", "_seg_vec", "_seg_len", "_seg_dir",
                  "_seg_heading", "_box", "_plain", "_memo")
@@ -61,19 +61,6 @@ class Polyline:
         self._box = None
         self._plain = None
         self._memo = None
-
-    def cached(self, key, build):
-        """A value derived from this line, built by `build()` once per key and kept with the line
-        (lines are immutable): e.g. the speed-independent samples of a trajectory along it."""
-        memo = self._memo
-        if memo is None:
-            memo = self._memo = {}
-        hit = memo.get(key, _MISSING)
-        if hit is _MISSING:
-            if len(memo) >= MEMO_LIMIT:     # keys from continuous inputs (end points) must not pile up
-                memo.clear()
-            hit = memo[key] = build()
-        return hit
 
     def __len__(self) -> int:
         return len(self.points)

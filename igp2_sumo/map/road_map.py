@@ -22,6 +22,7 @@ from scipy.spatial import cKDTree
 
 from igp2_sumo.map.junction import Junction
 from igp2_sumo.map.lane import Connection, Lane, LaneLink, RightOfWay, TurnDirection
+from igp2_sumo.map.memo import DerivedValueMemo
 from igp2_sumo.map.polyline import Polyline, point_xy
 
 #: Spacing [m] of the lane sample points in the spatial index.
@@ -102,8 +103,11 @@ def lane_score(s: float, d: float, dist: float, lane_heading: float, half_width:
     return score
 
 
-class RoadMap:
-    """Lanes, connections, junctions and roundabouts of a SUMO network, with spatial queries."""
+class RoadMap(DerivedValueMemo):
+    """Lanes, connections, junctions and roundabouts of a SUMO network, with spatial queries.
+
+    Not changed once loaded: `cached(key, build)` keeps values derived from the whole map (e.g.
+    each edge's reverse edges) with it."""
 
     def __init__(self, lanes: dict[str, Lane], junctions: dict[str, Junction],
                  roundabouts: list[Roundabout], source: str | None = None,
