@@ -99,15 +99,12 @@ class ConflictZone:
         return self.priority_tree is not None
 
 
-_ZONE_CACHE: dict[tuple[int, GiveWayParams], ConflictZone] = {}
-
-
 def conflict_zone(connection: Connection, params: GiveWayParams = GiveWayParams()) -> ConflictZone:
-    """The (cached) conflict zone of a connection."""
-    key = (id(connection), params)
-    zone = _ZONE_CACHE.get(key)
-    if zone is not None and zone.connection is connection:
-        return zone
+    """The conflict zone of a connection, built once per give-way parameters and kept on it."""
+    return connection.cached(("conflict zone", params), lambda: _build_conflict_zone(connection, params))
+
+
+def _build_conflict_zone(connection: Connection, params: GiveWayParams) -> ConflictZone:
     ours = _sample(list(connection.via) + [connection.to_lane], head=params.merge_length)
     junction = connection.junction
     prohibitors = junction.prohibitors(connection) if junction is not None else []
@@ -150,15 +147,13 @@ def conflict_zone(connection: Connection, params: GiveWayParams = GiveWayParams(
         zone_start = float(np.sum(np.linalg.norm(np.diff(ours[: first + 1], axis=0), axis=1))) if first else 0.0
     else:
         zone_start = 0.0
-    zone = ConflictZone(
+    return ConflictZone(
         connection=connection, zone_points=zone_points, zone_start_s=zone_start,
         priority_lanes=frozenset(priority_ids),
         zone_tree=cKDTree(zone_points) if len(zone_points) else None,
         priority_tree=cKDTree(np.vstack(priority_pts)) if priority_pts else None,
         junction_tree=cKDTree(np.vstack(junction_pts)) if junction_pts else None,
         free_tree=cKDTree(np.vstack(free_pts)) if free_pts else None)
-    _ZONE_CACHE[key] = zone
-    return zone
 
 
 def signal_blocks(signal: str | None) -> bool:

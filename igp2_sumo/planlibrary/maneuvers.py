@@ -304,21 +304,18 @@ def turn(state: AgentState, connection: Connection, p: ManeuverParams) -> Maneuv
 # -- give-way ---------------------------------------------------------------------------------
 def connection_speed(connection: Connection, p: ManeuverParams) -> float:
     """Highest speed [m/s] at which the connection's path through the junction can be driven
-    (lateral-acceleration limit on its curvature, and the internal lanes' speed limits)."""
-    key = (id(connection), p.max_lateral_acceleration)
-    cached = _CONNECTION_SPEED.get(key)
-    if cached is not None:
-        return cached
+    (lateral-acceleration limit on its curvature, and the internal lanes' speed limits). Kept on
+    the connection, per value of the two parameters it depends on."""
+    return connection.cached(("connection speed", p.max_lateral_acceleration, p.turn_exit_length),
+                             lambda: _build_connection_speed(connection, p))
+
+
+def _build_connection_speed(connection: Connection, p: ManeuverParams) -> float:
     chain = smoothed_chain(tuple(connection.via) + (connection.to_lane,))
     head = min(p.turn_exit_length, connection.to_lane.length)
     end = chain.to_line_s(chain.chain_length - connection.to_lane.length + head)
     path, limits = offset_path(chain, chain.line.points[0], end, 1.0)
-    speed = float(np.min(_targets(path, limits, p)))
-    _CONNECTION_SPEED[key] = speed
-    return speed
-
-
-_CONNECTION_SPEED: dict = {}
+    return float(np.min(_targets(path, limits, p)))
 
 #: [m] a give-way ends with the front bumper this far before the junction entry
 GIVE_WAY_LINE_MARGIN = 0.3

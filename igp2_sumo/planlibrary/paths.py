@@ -225,25 +225,20 @@ class SmoothedChain:
         return min(max(chain_s * self.line.length / self.chain_length, 0.0), self.line.length)
 
 
-_SMOOTHED: dict = {}
-
-
 def smoothed_chain(lanes) -> SmoothedChain:
-    """The (cached) spline-smoothed centre line of a chain of lanes."""
+    """The spline-smoothed centre line of a chain of (at least one) lanes, built once per chain
+    and kept on its first lane with the rest of the chain in the key: lanes compare by identity,
+    so a chain's value is never another chain's, and it lives as long as the map's lanes."""
     lanes = tuple(lanes)
-    key = tuple(id(lane) for lane in lanes)
-    hit = _SMOOTHED.get(key)
-    if hit is not None:
-        return hit
+    return lanes[0].cached(("smoothed chain", lanes[1:]), lambda: _build_smoothed_chain(lanes))
+
+
+def _build_smoothed_chain(lanes: tuple[Lane, ...]) -> SmoothedChain:
     seq = LaneSequence(lanes)
     line = smooth_path(seq.points(0.0, seq.length))
     scale = seq.length / line.length if line.length > 1e-9 else 1.0
     limits = seq.speed_limits(line.s * scale)
-    hit = SmoothedChain(lanes, line, limits, seq.length)
-    if len(_SMOOTHED) > 5000:
-        _SMOOTHED.clear()
-    _SMOOTHED[key] = hit
-    return hit
+    return SmoothedChain(lanes, line, limits, seq.length)
 
 
 def blend_weights(u: np.ndarray) -> np.ndarray:
