@@ -65,19 +65,18 @@ def goal_lane_ids(goal: Goal) -> tuple[str, ...]:
     return tuple(getattr(goal, "lane_ids", ()) or ())
 
 
-_BOUNDS: dict = {}
-
-
 def _lane_bounds(lane: Lane) -> tuple[float, float, float]:
-    """(x, y, r): a circle [m] around every point of the lane's centre line (cached)."""
-    key = id(lane)
-    found = _BOUNDS.get(key)
-    if found is None or found[0] is not lane:
-        pts = lane.centre.points
-        mid = 0.5 * (pts.min(axis=0) + pts.max(axis=0))
-        r = float(np.max(np.hypot(pts[:, 0] - mid[0], pts[:, 1] - mid[1])))
-        found = _BOUNDS[key] = (lane, float(mid[0]), float(mid[1]), r)
-    return found[1], found[2], found[3]
+    """(x, y, r): a circle [m] around every point of the lane's centre line, kept on the line."""
+    line = lane.centre
+    return line.cached("bounding circle", lambda: _bounding_circle(line.points))
+
+
+def _bounding_circle(pts: np.ndarray) -> tuple[float, float, float]:
+    """(x, y, r) [m]: the circle about the middle of the points' bounding box through the
+    farthest point (not the smallest enclosing circle; enough to skip lanes wholly inside)."""
+    mid = 0.5 * (pts.min(axis=0) + pts.max(axis=0))
+    r = float(np.max(np.hypot(pts[:, 0] - mid[0], pts[:, 1] - mid[1])))
+    return float(mid[0]), float(mid[1]), r
 
 
 def _circle_exit(lane: Lane, centre: np.ndarray, radius: float, s_from: float = 0.0) -> float | None:
@@ -145,16 +144,13 @@ def is_reverse_edge(road_map: RoadMap, a: str, b: str, tolerance: float = 10.0) 
     return (float(np.hypot(*(ea[0] - eb[1]))) < tolerance and float(np.hypot(*(ea[1] - eb[0]))) < tolerance)
 
 
-_REVERSE: dict = {}
-
-
 def reverse_edges(road_map: RoadMap, tolerance: float = 10.0) -> dict[str, frozenset]:
-    """edge id -> the edges that are its reverse (`is_reverse_edge`), for all normal edges of
-    the map at once (cached per map)."""
-    key = (id(road_map), tolerance)
-    found = _REVERSE.get(key)
-    if found is not None and found[0] is road_map:
-        return found[1]
+    """edge id -> the edges that are its reverse (`is_reverse_edge`, ends within `tolerance` [m]),
+    for all normal edges of the map at once; built once per tolerance and kept on the map."""
+    return road_map.cached(("reverse edges", tolerance), lambda: _build_reverse_edges(road_map, tolerance))
+
+
+def _build_reverse_edges(road_map: RoadMap, tolerance: float) -> dict[str, frozenset]:
     ids = [e for e in road_map.edge_ids if _edge_ends(road_map, e) is not None]
     ends = np.array([np.concatenate(_edge_ends(road_map, e)) for e in ids]).reshape(-1, 4)
     out: dict[str, frozenset] = {}
@@ -167,7 +163,6 @@ def reverse_edges(road_map: RoadMap, tolerance: float = 10.0) -> dict[str, froze
         np.fill_diagonal(hit, False)
         for i, a in enumerate(ids):
             out[a] = frozenset(ids[j] for j in np.flatnonzero(hit[i]))
-    _REVERSE[key] = (road_map, out)
     return out
 
 
