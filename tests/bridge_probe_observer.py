@@ -44,6 +44,9 @@ def main(config_path: str, radius: float, steps: int) -> None:
                 row.update({"n": len(agent.history), "gaps": list(agent.gaps), "lane": agent.lane_id,
                             "sumo_lane": sim.vehicle.getLaneID("V"), "x": agent.state.x, "y": agent.state.y,
                             "heading": agent.state.heading, "m": agent.true_maneuver.name,
+                            # the frame's state is the one the plain constructor makes from SUMO's sample
+                            "plain_state": agent.state == observer.samples["V"].state(now, agent.state.dims),
+                            "position_read_only": not agent.state.position.flags.writeable,
                             "history_times": [round(float(t), 3) for t in agent.history.trajectory().t]})
             print(json.dumps(row))
             if row["arrived"] == ["V"]:

@@ -222,6 +222,7 @@ def test_observer_histories_gaps_and_arrivals(ring_run):
     for r in visible:
         assert r["lane"] == r["sumo_lane"] == "AB_0" and r["m"] == "LANE_FOLLOW"
         assert r["heading"] == pytest.approx(0.0, abs=1e-6)            # eastbound
+        assert r["plain_state"] and r["position_read_only"]
         centre = np.array(r["v_front"]) - 2.25 * np.array([math.cos(r["heading"]), math.sin(r["heading"])])
         np.testing.assert_allclose([r["x"], r["y"]], centre, atol=1e-6)
     # V arrives: the step that reports it drops its track; it is neither in the frame nor tracked.

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
@@ -18,6 +18,9 @@ class VehicleDims:
 
 
 DEFAULT_DIMS = VehicleDims()
+
+_new = object.__new__
+_store = object.__setattr__
 
 
 @dataclass(frozen=True, eq=False)
@@ -39,6 +42,19 @@ class AgentState:
         pos = np.asarray(self.position, dtype=float).reshape(2)
         pos.setflags(write=False)
         object.__setattr__(self, "position", pos)
+
+    @classmethod
+    def from_xy(cls, time: float, x: float, y: float, heading: float, speed: float, acceleration: float = 0.0,
+                dims: VehicleDims = DEFAULT_DIMS) -> "AgentState":
+        """The state AgentState(time, (x, y), heading, speed, acceleration, dims) makes, from plain
+        floats and without the frozen dataclass's __init__ (one object.__setattr__ per field plus
+        __post_init__): about a third of its cost, for the bridge's one state per vehicle and step."""
+        position = np.array((x, y), dtype=float)
+        position.setflags(write=False)
+        state = _new(cls)
+        _store(state, "__dict__", {"time": time, "position": position, "heading": heading, "speed": speed,
+                                   "acceleration": acceleration, "dims": dims})
+        return state
 
     @property
     def x(self) -> float:
@@ -65,3 +81,8 @@ class AgentState:
 
     def __hash__(self) -> int:
         return hash((self.time, tuple(self.position), self.heading, self.speed, self.acceleration, self.dims))
+
+
+# AgentState.from_xy fills the instance's __dict__ directly: it must know every field.
+assert tuple(f.name for f in fields(AgentState)) == (
+    "time", "position", "heading", "speed", "acceleration", "dims"), "update AgentState.from_xy"

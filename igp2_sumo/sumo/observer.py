@@ -297,7 +297,7 @@ class Observer:
         contiguous = 1.5 * self.step_length
         tracks = self._tracks
         lanes = self.road_map.lanes
-        make_agent = _observed_agent
+        make_agent, new_state = _observed_agent, AgentState.from_xy
         cos, sin = math.cos, math.sin
         queries, truth_params, follow = self.queries, self.truth_params, ManeuverKind.LANE_FOLLOW
         for vid, values in self._results.items():
@@ -309,9 +309,9 @@ class Observer:
             heading = heading_from_sumo(values[VAR_ANGLE])
             half = track.half_length
             front = values[VAR_POSITION]    # centre = centre_from_front(front, heading, length), inlined
-            centre = np.array([front[0] - half * cos(heading), front[1] - half * sin(heading)])
             speed = values[VAR_SPEED]
-            state = AgentState(time, centre, heading, speed, values[VAR_ACCELERATION], track.dims)
+            state = new_state(time, front[0] - half * cos(heading), front[1] - half * sin(heading), heading, speed,
+                              values[VAR_ACCELERATION], track.dims)
             track.history.append(state)
             track.last_time = time
             lane_id = values[VAR_LANE_ID]
