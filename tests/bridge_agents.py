@@ -10,6 +10,7 @@ sideways to the left of the path at that rate, to leave the road).
 
 from __future__ import annotations
 
+import json
 import math
 import os
 
@@ -164,3 +165,32 @@ def make_agent(planner, road_map, ego_state, goal, params, seed):
                              raise_at=_env("BRIDGE_AGENT_RAISE_AT"), stuck_at=_env("BRIDGE_AGENT_STUCK_AT"),
                              drift=_env("BRIDGE_AGENT_DRIFT"),
                              replan_period=params.bridge.replan_period)
+
+
+class RecordingAgent:
+    """A real planner agent that also writes, per step, what the bridge gave it: the time,
+    whether the step planned and each observed vehicle's true maneuver (JSON lines). With
+    `hint` False it hides the agent's `reads_true_maneuvers`, like an agent without one."""
+
+    def __init__(self, agent, log_path: str, hint: bool = True):
+        self.agent = agent
+        self._log = open(log_path, "w")
+        if hint:
+            self.reads_true_maneuvers = agent.reads_true_maneuvers
+
+    def step(self, frame, dt):
+        cmd = self.agent.step(frame, dt)
+        truths = {vid: a.true_maneuver.name if a.true_maneuver is not None else None
+                  for vid, a in frame.others.items()}
+        self._log.write(json.dumps({"t": frame.time, "planned": cmd.report is not None, "truths": truths}) + "\n")
+        self._log.flush()
+        return cmd
+
+
+def make_recording_planner(planner, road_map, ego_state, goal, params, seed):
+    """The planner's own agent (make_ego_agent) wrapped in a RecordingAgent writing to
+    BRIDGE_AGENT_LOG; BRIDGE_AGENT_HIDE_HINT=1 hides its reads_true_maneuvers."""
+    from igp2_sumo.planning import make_ego_agent
+
+    agent = make_ego_agent(planner, road_map, ego_state, goal, params, seed)
+    return RecordingAgent(agent, os.environ["BRIDGE_AGENT_LOG"], hint=os.environ.get("BRIDGE_AGENT_HIDE_HINT") != "1")

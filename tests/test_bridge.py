@@ -236,6 +236,48 @@ def test_an_ego_removed_from_the_simulation_ends_the_run_with_a_reason(episodes)
     assert "not known" not in (removed.out / "run.log").read_text()
 
 
+# -- true maneuvers ------------------------------------------------------------------------
+RECORDING = ["--agent-factory", f"{REPO / 'tests' / 'bridge_agents.py'}:make_recording_planner"]
+
+
+@pytest.fixture(scope="module")
+def truth_runs(tmp_path_factory):
+    """S2 for 4 s under igp2 and cons (their own agents, recorded per step), and under igp2
+    with its reads_true_maneuvers hidden."""
+    root = tmp_path_factory.mktemp("truth_runs")
+    specs = {"igp2": ("igp2", {}), "cons": ("cons", {}), "igp2-no-hint": ("igp2", {"BRIDGE_AGENT_HIDE_HINT": "1"})}
+
+    def run(name, planner, env):
+        log = root / f"{name}.jsonl"
+        result = run_cli([REPO / "experiments" / "s2.sumocfg", "--planner", planner, "--max-time", 4,
+                          "--no-explanations", *RECORDING], root / name, {"BRIDGE_AGENT_LOG": str(log), **env},
+                         agent=False)
+        assert result.summary["outcome"] == "timeout", result.stderr      # ran the 4 s
+        return [json.loads(line) for line in log.read_text().splitlines()]
+
+    with ThreadPoolExecutor(PARALLEL) as pool:
+        futures = {name: pool.submit(run, name, planner, env) for name, (planner, env) in specs.items()}
+        return {name: future.result() for name, future in futures.items()}
+
+
+def test_true_maneuvers_are_read_on_the_steps_that_use_them(truth_runs):
+    # IGP2 plans at 1 Hz and reads every observed vehicle's true maneuver then, and only then
+    igp2 = truth_runs["igp2"]
+    planned = [r for r in igp2 if r["planned"]]
+    between = [r for r in igp2 if not r["planned"]]
+    assert len(planned) >= 4 and len(between) >= 30
+    assert all(r["truths"] for r in igp2)          # S2: the ego sees the other vehicles all along
+    assert all(None not in r["truths"].values() for r in planned)
+    assert all(set(r["truths"].values()) == {None} for r in between)
+    # Cons recognises no goals: it never reads them
+    cons = truth_runs["cons"]
+    assert sum(r["planned"] for r in cons) >= 4 and all(set(r["truths"].values()) == {None} for r in cons)
+    # an agent that does not say gets them every step, the same as IGP2's on its planning steps
+    hidden = truth_runs["igp2-no-hint"]
+    assert len(hidden) == len(igp2) and all(None not in r["truths"].values() for r in hidden)
+    assert [r["truths"] for r in hidden if r["planned"]] == [r["truths"] for r in planned]
+
+
 # -- random instances -----------------------------------------------------------------------
 def _initial(run: Run) -> dict:
     fcd = run.fcd()

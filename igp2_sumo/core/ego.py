@@ -51,6 +51,9 @@ class EgoCommand:
 
 class EgoAgent(Protocol):
     """Anything that drives the ego: IGP2 and its baselines implement this. An agent may also
-    offer `set_goal(goal)`, which the bridge calls when the goal moves (rolling goals)."""
+    offer `set_goal(goal)`, which the bridge calls when the goal moves (rolling goals), and
+    `reads_true_maneuvers(time) -> bool`: whether its step at `time` [s] reads
+    `ObservedAgent.true_maneuver`; the bridge then leaves it None on the other steps (without
+    the method it is read every step)."""
 
     def step(self, frame: Frame, dt: float) -> EgoCommand: ...

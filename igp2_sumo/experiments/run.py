@@ -355,11 +355,12 @@ def _drive(session: SumoSession, road_map: RoadMap, scenario, params: RunParamet
     standing_since: float | None = None
     step_hooks = any(callable(getattr(h, "on_step", None)) for h in hooks.hooks)
     goal_near = _goal_nearness(goal)
+    reads_truth = getattr(agent, "reads_true_maneuvers", None)
     loop_start = time.perf_counter()
     sim_start = now
     try:
         while True:
-            frame = observer.frame(now, ego_state)
+            frame = observer.frame(now, ego_state, reads_truth(now) if reads_truth is not None else True)
             if rolling is not None:
                 _set_goal(agent, rolling.update(ego_state))
             t0 = time.perf_counter()

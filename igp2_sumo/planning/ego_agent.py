@@ -285,9 +285,19 @@ class PlanningAgent:
         self.goal = goal
 
     # -- the EgoAgent contract ------------------------------------------------------------
+    def _due(self, time: float) -> bool:
+        """Whether a replan period [s] has passed since the last planning step at `time` [s]."""
+        return self.last_plan_time is None or time - self.last_plan_time >= self.params.agent.replan_period - 1e-6
+
+    def reads_true_maneuvers(self, time: float) -> bool:
+        """Whether the step at `time` [s] may read the observed vehicles' true maneuvers: only a
+        planning step of a planner that recognises goals does (the simulated maneuver detector);
+        the bridge asks SUMO for them only then."""
+        return self.recogniser is not None and (self._due(time) or self.executor is None or self.executor.done)
+
     def step(self, frame: Frame, dt: float) -> EgoCommand:
         report = None
-        due = self.last_plan_time is None or frame.time - self.last_plan_time >= self.params.agent.replan_period - 1e-6
+        due = self._due(frame.time)
         if due or self.executor is None or self.executor.done:
             if not due and self.executor is not None and self.executor.done and self.plan:
                 self._continue_plan(frame)

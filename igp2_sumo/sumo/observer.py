@@ -291,8 +291,10 @@ class Observer:
         return classify(speed, lateral_speed, lane_id, self.road_map.lanes.get(lane_id), vehicle_id, self.queries,
                         self.truth_params)
 
-    def frame(self, time: float, ego_state: AgentState) -> Frame:
-        """The Frame at `time` [s]: the ego's state and every vehicle in the radius."""
+    def frame(self, time: float, ego_state: AgentState, true_maneuvers: bool = True) -> Frame:
+        """The Frame at `time` [s]: the ego's state and every vehicle in the radius, with each
+        vehicle's true maneuver if `true_maneuvers` (else None: for a nearly standing vehicle it
+        costs SUMO queries, and an agent reads it only when it plans)."""
         others: dict[str, ObservedAgent] = {}
         contiguous = 1.5 * self.step_length
         tracks = self._tracks
@@ -317,8 +319,8 @@ class Observer:
             lane_id = values[VAR_LANE_ID]
             lane = lanes.get(lane_id)
             # the true maneuver (_true_maneuver, inlined); off the network: lane following
-            maneuver = classify(speed, values.get(VAR_SPEED_LAT, 0.0), lane_id, lane, vid, queries,
-                                truth_params) if lane_id else follow
+            maneuver = (classify(speed, values.get(VAR_SPEED_LAT, 0.0), lane_id, lane, vid, queries, truth_params)
+                        if lane_id else follow) if true_maneuvers else None
             others[vid] = make_agent(vid, state, lane_id if lane is not None else None, track.history, maneuver,
                                      track.gaps)
         ego_lane = self.lane_id(self.ego_sample.lane_id) if self.ego_sample is not None else None
