@@ -29,10 +29,14 @@ algorithm above:
   leaders to follow (inverse planning), the other vehicles enter them only through give-way
   decisions, which are checked again each time one is used.
 - The plans found for a (vehicle, maneuver, goal) are re-evaluated from the new state at the
-  next calls; A* runs again when one no longer applies or reaches the goal, got more costly,
-  a goal is new, or `replan_interval` has passed (`reuse_plans`). A maneuver hypothesis whose
-  completion ends where an earlier one's does (lane-follow and give-way before a junction,
-  lane-follow and turn inside one) takes that one's best plan when it starts as allowed.
+  next calls; A* runs again when one no longer applies or reaches the goal, the best got more
+  costly, a goal is new, or `replan_interval` has passed (`reuse_plans`); and when the search
+  found no plan, or fewer than K because it ran out of budget: those are no answer for a new
+  start (a budget-cut search from a few metres on reaches other plans; a give-way that waited
+  beyond the horizon may go now). A maneuver hypothesis whose completion ends where an earlier
+  one's does (lane-follow and give-way before a junction, lane-follow and turn inside one)
+  takes that one's plans when they all start as allowed and that search was not cut by its
+  budget with fewer than K plans (then the restricted search finds exactly those).
 - Smoothed plans are kept (`reuse_smoothing`): a plan is smoothed piece by piece between the
   junction lines it crosses, and every piece is kept, so a piece that comes back (the same plan
   at the next call, another goal's plan through the same junctions, another vehicle on the
@@ -1177,28 +1181,29 @@ class GoalRecogniser:
             key = (kind, goal_cache_key(goals[i]))
             if twin is not None and i in twin[1]:
                 # An earlier maneuver hypothesis ends in the same state with the same or fewer
-                # restrictions: its best plan is this one's too if it starts as allowed here.
+                # restrictions: its plans are this one's if they all start as allowed here and
+                # its search did not stop at its budget (`_final`), since then this search, over
+                # a part of the same tree in the same context, finds them and nothing else.
                 result = twin[1][i]
+                record = used.get((twin[0], goal_cache_key(goals[i])))
                 allowed = tuple(q for q in result.plans if done.first_kinds is None or
                                 (q.macro_actions and q.macro_actions[0].kind in done.first_kinds))
-                if not result.plans or (allowed and allowed[0] is result.plans[0]):
+                if record is not None and len(allowed) == len(result.plans) and _final(record, p.plans_per_goal):
                     out[i] = SearchResult(allowed, result.expansions, result.exhausted, 0.0, result.message)
-                    record = used.get((twin[0], goal_cache_key(goals[i])))
-                    if record is not None:
-                        used[key] = _GoalPlans(tuple(q.keys for q in allowed), allowed[0].cost if allowed else math.inf,
-                                               record.searched_at, record.message, now, record.lane)
+                    used[key] = _GoalPlans(tuple(q.keys for q in allowed), allowed[0].cost if allowed else math.inf,
+                                           record.searched_at, record.message, now, record.lane)
                     clock.plans_reused += 1
                     continue
             stored = kept.get(key) if p.reuse_plans else None
             if (stored is None or now - stored.searched_at >= p.replan_interval - 1e-6
                     or (p.replan_on_new_lane and stored.lane != lane_id)
-                    or (p.replan_below_k and 0 < len(stored.keys) < p.plans_per_goal)):
+                    or (p.replan_below_k and 0 < len(stored.keys) < p.plans_per_goal)
+                    or not _final(stored, p.plans_per_goal) or not stored.keys):
+                # A search cut by its budget with fewer than K plans is no answer for a new
+                # start (a search from here may find the plans it did not reach), nor is a
+                # search that found no plan (no plan is there to re-evaluate; it may have found
+                # none because a give-way waited beyond the horizon at that frame).
                 search.append(i)
-                continue
-            if not stored.keys:
-                out[i] = SearchResult((), 0, False, 0.0, stored.message)
-                used[key] = stored
-                clock.plans_reused += 1
                 continue
             token = clock.start("astar")
             plans: list[Plan] = []
@@ -1209,8 +1214,10 @@ class GoalRecogniser:
             clock.stop(token)
             plans.sort(key=lambda q: q.cost)
             expected = stored.cost - max(now - stored.evaluated_at, 0.0)
-            if not plans or plans[0].cost > expected + p.replan_cost_increase:
-                search.append(i)          # no longer applies, or costlier than the time since explains
+            if len(plans) < len(stored.keys) or plans[0].cost > expected + p.replan_cost_increase:
+                # one no longer applies (a search from here finds another in its place, or
+                # none), or costlier than the time since explains
+                search.append(i)
                 continue
             used[key] = _GoalPlans(tuple(q.keys for q in plans), plans[0].cost, stored.searched_at, stored.message,
                                    now, stored.lane)
@@ -1375,6 +1382,16 @@ class GoalRecogniser:
         post = post / post.sum()
         entries = [_with_posterior(e, float(q)) for e, q in zip(entries, post)]
         return ManeuverHypothesis(kind, pm, 0.0, done.trajectory, tuple(entries), True)
+
+
+_BUDGET_MESSAGES = ("expansion budget", "time budget")
+
+
+def _final(record: _GoalPlans, plans_per_goal: int) -> bool:
+    """Whether a search's plan set is what a search of the same tree finds with any budget:
+    it has K plans, or the search stopped for another reason than its budget (nothing left
+    within `plan_cost_window` of the best plan, or the open list ran empty)."""
+    return len(record.keys) >= plans_per_goal or record.message not in _BUDGET_MESSAGES
 
 
 def _identical(a: Trajectory, b: Trajectory) -> bool:
