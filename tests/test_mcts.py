@@ -624,4 +624,50 @@ def test_a_vehicle_that_must_give_way_to_the_ego_is_assumed_to_wait(maps):
     assert all(h == "V" for h in counted["yielding"]), counted
 
 
+
+def _cutting_across(m, s_start: float, speed: float, cross: float) -> PredictedAgents:
+    """V on the inner ring lane of town2's roundabout (R11W_R11S_1) from s_start [m], moving
+    across into the outer lane (R11W_R11S_0) over `cross` m, then on along the outer lane's
+    exit to R11S_J10 at a constant `speed` [m/s], unaware of the ego: a recognition hypothesis
+    'V exits at R11S' (the inner lane has no exit link there)."""
+    inner, outer = m.lane("R11W_R11S_1"), m.lane("R11W_R11S_0")
+    chain = LaneSequence(tuple(m.lane(i) for i in ("R11W_R11S_0", ":R11S_1_0", "R11S_J10_0")))
+    xy = []
+    for k in range(STEPS):
+        s = s_start + speed * k * DT
+        lane, ls = chain.locate(min(s, chain.length - 1e-3))
+        point = lane.position(ls)
+        if s < outer.length:
+            w = min(max((s - s_start) / cross, 0.0), 1.0)
+            w = w * w * (3.0 - 2.0 * w)
+            point = (1.0 - w) * inner.position(s * inner.length / outer.length) + w * point
+        xy.append(point)
+    xy = np.array(xy)
+    d = np.diff(xy, axis=0)
+    heading = np.append(np.arctan2(d[:, 1], d[:, 0]), math.atan2(d[-1, 1], d[-1, 0]))
+    return PredictedAgents(("V",), 0.0, DT, xy[None], heading[None], np.full((1, STEPS), speed), np.full(1, 4.5),
+                           np.full(1, 1.8), ("R11W_R11S_1",))
+
+
+@pytest.mark.parametrize("v_start, counted", [(4.0, None),      # 8 m behind: cuts in behind the ego
+                                               (9.0, "V"),      # 3 m behind, overlapping: into its side
+                                               (11.0, "V")])    # alongside
+def test_a_car_changing_lanes_into_the_egos_lane_behind_it_is_not_the_egos_collision(load_map, v_start, counted):
+    # town2/route_01 at t = 38-39 s: the ego on the roundabout's outer lane takes its exit to
+    # R11S_J10; ring.47 on the inner lane, a little behind and faster, was predicted to change
+    # into the outer lane behind the ego and exit too, and to run into it as it slowed for the
+    # turn. Counted as the ego's collision, every sample of the Exit collided, so the ego drove
+    # on round the ring and off its route. A car that comes across into the ego's side still
+    # counts.
+    m = load_map(scenario_network("town2"))
+    mcts = MCTS()
+    outer = m.lane("R11W_R11S_0")
+    ego = AgentState(0.0, outer.position(12.0), float(outer.heading_at(12.0)), 8.0)
+    free = DrivingContext(m, others=PredictedAgents.empty(), horizon_steps=STEPS)
+    exit_ = named_action(applicable_macro_actions(ego, free), "Exit right to R11S_J10")
+    traj = simulate_macro(exit_, ego, free, DT, max_duration=8.0).trajectory
+    v = _cutting_across(m, v_start, 10.0, 6.0)
+    assert _raw_hit(traj, v)
+    assert mcts._collision(traj, DrivingContext(m, others=v, horizon_steps=STEPS)) == counted
+
 AT_LINE_S2 = 42.5 - HALF - 0.35

@@ -153,3 +153,17 @@ def test_rolling_goal_stays_on_a_route_that_loops_back_past_its_end():
     assert final.distance(here) < 50.0                  # the end is in view here ...
     assert goal is not final and goal.name.startswith("route@")   # ... but not yet the goal
     assert rolling.progress_m < rolling.length - 100.0
+
+
+def test_igp2_takes_its_roundabout_exit_when_a_car_is_predicted_to_cut_in_behind(tmp_path):
+    """town2/route_01 leaves the R11 roundabout at R11S for R11S_J10. At t = 37-39 s ring.47
+    (inner ring lane, a little behind the ego and faster) was predicted to change into the outer
+    lane behind the ego and exit too; counted as the ego's collision, the exit collided in every
+    sample and the ego drove on round the ring, off its route, at 41.5 s. Its own run, 43 s of
+    simulated time (about 15-25 s of wall time): past the exit, on R11S_J10."""
+    config = EXPERIMENTS / "town2" / "route_01.sumocfg"
+    run = _cli([str(config), "--planner", "igp2", "--max-time", "43", "--no-explanations"], tmp_path / "run")
+    summary = run.summary
+    assert summary["outcome"] not in ("collision", "off_route", "error"), _describe(run)
+    lanes = [row.split(",")[-1] for row in (run.out / "steps.csv").read_text().splitlines()[1:]]
+    assert "R11S_J10_0" in lanes and not any(lane.startswith("R11S_R11E") for lane in lanes), _describe(run)

@@ -14,6 +14,7 @@ deterministic predictions every simulation after the first of a branch is free.
 
 from __future__ import annotations
 
+import heapq
 import math
 from dataclasses import dataclass, field
 
@@ -199,6 +200,31 @@ def _same_until(prediction: Prediction, vehicle: int, a: int, b: int, k1: int) -
                and np.array_equal(ha.speed[:k1], hb.speed[:k1]))
         memo[key] = hit
     return hit
+
+
+def _follows(start, lane, run: float, margin: float = 5.0) -> bool:
+    """Whether `lane` is `start` or lies ahead of it along lane successors (junction links, no
+    lane changes), entered within `run` + `margin` [m] of driving from the start of `start`
+    plus its length: i.e. whether a vehicle on `start` that drove `run` metres can be on `lane`
+    without having changed lanes."""
+    if lane is start:
+        return True
+    limit = start.length + run + margin
+    best = {start.id: start.length}          # lane id -> least distance [m] to its end
+    frontier = [(start.length, start.id, start)]
+    while frontier:
+        reach, _, current = heapq.heappop(frontier)
+        if reach > limit or reach > best.get(current.id, math.inf):
+            continue
+        for link in current.successors:
+            nxt = link.lane
+            if nxt is lane:
+                return True
+            end = reach + nxt.length
+            if end < best.get(nxt.id, math.inf):
+                best[nxt.id] = end
+                heapq.heappush(frontier, (end, nxt.id, nxt))
+    return False
 
 
 def _along(actions: list[MacroAction], connection) -> list[MacroAction]:
@@ -553,8 +579,12 @@ class MCTS:
         """Whether the other vehicle (positions xy (T, 2) and headings over the segment) hits the
         ego from behind at step t as a follower that had room to keep its distance: it was behind
         the ego in its lane when the segment began, or it came into the ego's tracks (where the
-        ego had driven before) far enough behind to brake comfortably for it. A car the ego cuts
-        in front of without that room is the ego's collision."""
+        ego had driven before) far enough behind to brake comfortably for it, or it changed
+        lanes into the ego's tracks behind the ego while the ego kept to its own lanes (it cut in
+        behind; a prediction does not see the ego, but a driver only changes into a gap it can
+        keep, and SUMO's lane-change model waits for one). A car the ego cuts in front of
+        without that room is the ego's collision; so is one that comes across into the ego
+        (side by side, before it is behind the ego in its tracks)."""
         def behind_aligned(k: int) -> bool:
             h = traj.heading[k]
             rel = xy[k] - traj.xy[k]
@@ -588,6 +618,13 @@ class MCTS:
             return False
         k = int(np.argmax(tracks))
         gap = float(np.hypot(*(traj.xy[k] - xy[k]))) - traj.dims.length
+        if gap > 0.0 and ego_lane is not None and other_lane is not None and other_lane is not ego_lane:
+            joined = road_map.best_lane_at(traj.xy[j[k]], traj.heading[j[k]])
+            ego_run = float(np.sum(np.hypot(*np.diff(traj.xy[: j[k] + 1], axis=0).T))) if j[k] else 0.0
+            other_run = float(np.sum(np.hypot(*np.diff(xy[: k + 1], axis=0).T))) if k else 0.0
+            if joined is not None and _follows(ego_lane, joined, ego_run) \
+                    and not _follows(other_lane, joined, other_run):
+                return True
         dt = self.params.dt
         v_other = float(np.hypot(*(xy[min(k + 1, t)] - xy[k]))) / dt if k < t else 0.0
         closing = max(v_other - float(traj.speed[k]), 0.0)
