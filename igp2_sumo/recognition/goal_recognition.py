@@ -30,7 +30,9 @@ algorithm above:
   decisions, which are checked again each time one is used.
 - The plans found for a (vehicle, maneuver, goal) are re-evaluated from the new state at the
   next calls; A* runs again when one no longer applies or reaches the goal, the best got more
-  costly, a goal is new, or `replan_interval` has passed (`reuse_plans`); and when the search
+  costly, a goal is new, the vehicle's speed changed by `replan_speed_change` (the plans'
+  ranking depends on the start speed: a vehicle speeding up makes lane changes cheaper than
+  keeping its lane) or `replan_interval` has passed (`reuse_plans`); and when the search
   found no plan, or fewer than K because it ran out of budget: those are no answer for a new
   start (a budget-cut search from a few metres on reaches other plans; a give-way that waited
   beyond the horizon may go now). A maneuver hypothesis whose completion ends where an earlier
@@ -110,6 +112,8 @@ class RecognitionParams:
     replan_interval: float = 3.0         #: [s] search again at least this often per (vehicle, maneuver, goal)
     replan_on_new_lane: bool = True      #: search again when the vehicle is on another lane than at the last search
     replan_below_k: bool = False         #: search again while fewer than K plans were found (an alternative may appear)
+    replan_speed_change: float = 2.0     #: [m/s] search again when the vehicle's speed differs this much from
+                                         #: that at the last search (the plans' ranking depends on it)
     replan_cost_increase: float = 1.0    #: [s] search again when a re-evaluated plan costs this much more than
                                          #: last time's minus the time since (the situation changed)
     reuse_smoothing: bool = True         #: keep smoothed plans; re-anchor a plan that changed near its start
@@ -846,6 +850,7 @@ class _GoalPlans:
     message: str = ""           # why there is no plan
     evaluated_at: float = 0.0   # [s] time of the last evaluation (search or re-evaluation)
     lane: str | None = None     # the vehicle's lane at the last search
+    speed: float = math.nan     # [m/s] the vehicle's speed at the last search
 
 
 class GoalRecogniser:
@@ -1175,6 +1180,7 @@ class GoalRecogniser:
         out: dict[int, SearchResult] = {}
         search = []
         lane_id = lane.id if lane is not None else None
+        speed = float(done.trajectory.initial_state.speed)
         twin = (next(((k, found) for k, other, found in shared if _same_start(done, other)), None)
                 if p.reuse_plans else None)
         for i in wanted:
@@ -1191,14 +1197,15 @@ class GoalRecogniser:
                 if record is not None and len(allowed) == len(result.plans) and _final(record, p.plans_per_goal):
                     out[i] = SearchResult(allowed, result.expansions, result.exhausted, 0.0, result.message)
                     used[key] = _GoalPlans(tuple(q.keys for q in allowed), allowed[0].cost if allowed else math.inf,
-                                           record.searched_at, record.message, now, record.lane)
+                                           record.searched_at, record.message, now, record.lane, record.speed)
                     clock.plans_reused += 1
                     continue
             stored = kept.get(key) if p.reuse_plans else None
             if (stored is None or now - stored.searched_at >= p.replan_interval - 1e-6
                     or (p.replan_on_new_lane and stored.lane != lane_id)
                     or (p.replan_below_k and 0 < len(stored.keys) < p.plans_per_goal)
-                    or not _final(stored, p.plans_per_goal) or not stored.keys):
+                    or not _final(stored, p.plans_per_goal) or not stored.keys
+                    or abs(speed - stored.speed) >= p.replan_speed_change):
                 # A search cut by its budget with fewer than K plans is no answer for a new
                 # start (a search from here may find the plans it did not reach), nor is a
                 # search that found no plan (no plan is there to re-evaluate; it may have found
@@ -1220,7 +1227,7 @@ class GoalRecogniser:
                 search.append(i)
                 continue
             used[key] = _GoalPlans(tuple(q.keys for q in plans), plans[0].cost, stored.searched_at, stored.message,
-                                   now, stored.lane)
+                                   now, stored.lane, stored.speed)
             out[i] = SearchResult(tuple(plans), 0, False, 0.0, "re-evaluated")
             clock.plans_reused += 1
         if search:
@@ -1229,7 +1236,7 @@ class GoalRecogniser:
                 out[i] = result
                 used[(kind, goal_cache_key(goals[i]))] = _GoalPlans(
                     tuple(plan.keys for plan in result.plans), result.plans[0].cost if result.plans else math.inf,
-                    now, result.message, now, lane_id)
+                    now, result.message, now, lane_id, speed)
         shared.append((kind, done, out))
         return out
 
