@@ -413,6 +413,48 @@ def test_a_plan_that_no_longer_applies_is_searched_again(recordings):
     assert follow_plan(late_start, east, to_east.keys, ctx) is None
 
 
+@pytest.fixture(scope="session")
+def town_recordings(tmp_path_factory):
+    """(road map, frames at 1 Hz from 5 to 16 s) of town1 and town2: route_00 with its ego-ring
+    traffic, the ego driven by Cons (benchmarks/bench_goal_recognition.py records them, one
+    SUMO run per town, a few seconds)."""
+    import os
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+    from bench_goal_recognition import town_frames
+
+    folder = default_cache_dir() if os.environ.get("IGP2_RECORDINGS") else tmp_path_factory.mktemp("towns")
+    return {town: town_frames(town, 5.0, 16.0, folder) for town in ("town1", "town2")}
+
+
+@pytest.mark.parametrize("town, vehicles", [("town1", ("ring.21", "ring.24")), ("town2", ("ring.24", "ring.25"))])
+def test_reused_plans_give_the_probabilities_of_a_fresh_search_on_town_frames(town_recordings, town, vehicles):
+    """Kept plans that are no answer for the new start are searched again. Each of these
+    vehicles was once told apart from the plain algorithm by plans kept between steps (total
+    variation 0.25-0.54): town1 ring.21, standing at a give-way line, found no plan to any goal
+    but stopping at 14 s (the conflict zone looked occupied for the whole horizon), and that "no
+    plan" was kept for 3 s; town1 ring.24 kept the one plan to J30_B30S a search cut by its
+    expansion budget had found (the other, better once smoothed, came with the next search),
+    and its give-way hypothesis took it over from lane-follow; town2 ring.25 kept one of two
+    plans to J13_B13N when the other no longer applied; town2 ring.24 kept its plan to
+    J03_B03W while speeding up from 9 to 12 m/s, which made changing lanes the cheaper plan.
+    What is left is the piecewise smoothing (goals within 0.5 of each other in r_bar - r_hat)."""
+    road_map, frames = town_recordings[town]
+    fast = GoalRecogniser(road_map)
+    plain = GoalRecogniser(road_map, RecognitionParams.reference())
+    seen = set()
+    for frame in frames:
+        a = fast.recognise_all(frame, agent_ids=vehicles)
+        b = plain.recognise_all(frame, agent_ids=vehicles)
+        for vid in a:
+            seen.add(vid)
+            assert a[vid].feasible_goals == b[vid].feasible_goals, (town, frame.time, vid)
+            assert _tv(a[vid], b[vid]) < 0.1, (town, frame.time, vid, a[vid].explain(), b[vid].explain())
+    assert seen == set(vehicles)
+
+
 def test_multi_goal_search_finds_the_plans_of_one_search_per_goal(recordings):
     from igp2_sumo.recognition.astar import AStarParams, astar_search, completion, multi_goal_search
 
