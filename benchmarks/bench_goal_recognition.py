@@ -77,6 +77,7 @@ def factory(*args, **kwargs):
             frames.append(frame)
         return step(frame, dt)
     agent.step = recording_step
+    agent.reads_true_maneuvers = lambda time: True     # every recorded frame carries them (Cons reads none)
     return agent
 run_episode(config, planner="cons", out_dir=run_dir, max_time=t1 + 0.5, agent_factory=factory, explanations=False)
 with open(out, "wb") as handle:
