@@ -89,13 +89,14 @@ def main() -> None:
                     samples[name].append(run_once(trees[name], config, out, args.max_time) | {"out": out})
             first = {name: (runs[0]["out"] / "steps.csv").read_bytes() for name, runs in samples.items()}
             same = len(set(first.values())) == 1
+            verdict = ("identical" if same else "DIFFERENT") if len(trees) > 1 else "-"
             for name, runs in samples.items():
                 bridge = [1000.0 * r["timing"]["bridge"] for r in runs]
                 sumo = [1000.0 * r["timing"]["sumo"] for r in runs]
                 ratios = [b / s for b, s in zip(bridge, sumo)]
                 print(f"{config:18} {name:12} {statistics.median(bridge):7.1f} {statistics.median(sumo):7.1f} "
                       f"{statistics.median(ratios):6.2f} {min(ratios):6.2f} {max(ratios):6.2f}  "
-                      f"{'identical' if same else 'DIFFERENT'} ({runs[0]['outcome']})", flush=True)
+                      f"{verdict} ({runs[0]['outcome']})", flush=True)
 
 
 if __name__ == "__main__":
