@@ -44,7 +44,7 @@ from igp2_sumo.map.road_map import RoadMap, wrap_angle
 from igp2_sumo.planlibrary.give_way import arrival_time, conflict_zone
 from igp2_sumo.planlibrary.macro_actions import MacroAction, MacroKind, applicable_macro_actions
 from igp2_sumo.planlibrary.maneuvers import (DrivingContext, Maneuver, ManeuverNotApplicable, follow_lane,
-                                             lane_change, turn, visible_lanes)
+                                             lane_change, turn)
 from igp2_sumo.planlibrary.paths import LaneSequence
 from igp2_sumo.planlibrary.speed_profile import stationary
 
@@ -299,6 +299,11 @@ class _Template:
 
 
 _INAPPLICABLE = object()
+
+#: SearchResult.message of a search that stopped at its expansion or CPU-time budget (its plans
+#: are not all a search of the same tree with a larger budget would find)
+EXPANSION_BUDGET = "expansion budget"
+TIME_BUDGET = "time budget"
 
 
 class _Entry:
@@ -807,7 +812,7 @@ def multi_goal_search(start: Completion, goals, context: DrivingContext, params:
                 heapq.heappop(waiting)
                 charged[j] += 1
             if charged[j] >= params.max_expansions:
-                finish(j, "expansion budget")
+                finish(j, EXPANSION_BUDGET)
             elif plans[j] and f > plans[j][0][0].cost + params.plan_cost_window:
                 finish(j)
         if not open_goals:
@@ -831,10 +836,10 @@ def multi_goal_search(start: Completion, goals, context: DrivingContext, params:
         if node.blocked or node.depth >= params.max_depth:
             continue
         if total >= params.max_total_expansions:
-            budget_hit = "expansion budget"
+            budget_hit = EXPANSION_BUDGET
             break
         if params.time_budget is not None and time.process_time() - started_cpu > params.time_budget:
-            budget_hit = "time budget"
+            budget_hit = TIME_BUDGET
             break
         total += 1
         cache.expansions += 1

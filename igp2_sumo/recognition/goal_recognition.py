@@ -75,9 +75,9 @@ from igp2_sumo.map.lane import Lane
 from igp2_sumo.map.road_map import RoadMap
 from igp2_sumo.planlibrary.maneuvers import DrivingContext, ManeuverParams
 from igp2_sumo.planlibrary.velocity_smoother import SmootherParams, VelocitySmoother
-from igp2_sumo.recognition.astar import (AStarParams, Completion, ExpansionCache, ExpansionMemo, Plan,
-                                         SearchResult, astar_search, completion, follow_plan, goal_cache_key,
-                                         multi_goal_search)
+from igp2_sumo.recognition.astar import (EXPANSION_BUDGET, TIME_BUDGET, AStarParams, Completion, ExpansionCache,
+                                         ExpansionMemo, Plan, SearchResult, astar_search, completion, follow_plan,
+                                         goal_cache_key, multi_goal_search)
 from igp2_sumo.recognition.goal_generation import (GoalGenerationParams, generate_goals, goal_edge_id,
                                                    goal_lane_ids)
 from igp2_sumo.recognition.maneuver_detection import (DetectionParams, ManeuverDetector,
@@ -1391,7 +1391,7 @@ class GoalRecogniser:
         return ManeuverHypothesis(kind, pm, 0.0, done.trajectory, tuple(entries), True)
 
 
-_BUDGET_MESSAGES = ("expansion budget", "time budget")
+_BUDGET_MESSAGES = (EXPANSION_BUDGET, TIME_BUDGET)
 
 
 def _final(record: _GoalPlans, plans_per_goal: int) -> bool:
