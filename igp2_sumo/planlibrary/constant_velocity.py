@@ -18,7 +18,6 @@ from igp2_sumo.core.state import AgentState
 from igp2_sumo.core.trajectory import Trajectory
 from igp2_sumo.map.lane import Lane, TurnDirection
 from igp2_sumo.map.polyline import Polyline
-from igp2_sumo.map.road_map import RoadMap
 from igp2_sumo.planlibrary.paths import LaneSequence, continuation
 
 

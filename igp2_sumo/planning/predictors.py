@@ -25,7 +25,7 @@ from igp2_sumo.core.predicted import PredictedAgents
 from igp2_sumo.core.trajectory import Trajectory
 from igp2_sumo.map.road_map import RoadMap
 from igp2_sumo.planlibrary.constant_velocity import constant_velocity_prediction
-from igp2_sumo.planlibrary.give_way import CONSERVATIVE, PREDICTED
+from igp2_sumo.planlibrary.give_way import PREDICTED
 
 PLANNERS = ("igp2", "igp2-map", "cvel", "cvel-avg", "cons", "sh-cvel")
 
