@@ -11,18 +11,21 @@ from __future__ import annotations
 import json
 import math
 import re
+import sys
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 import pandas as pd
 
-from igp2_sumo.experiments.results import RESULT_COLUMNS, run_dir_name
+from igp2_sumo.experiments.results import OUTCOMES, RESULT_COLUMNS, ResultsError, read_results, run_dir_name
 
 #: Planner order of the tables and figures (the paper's); others follow alphabetically.
 PLANNER_ORDER = ("igp2", "igp2-map", "cvel", "cvel-avg", "cons", "sh-cvel")
 PLANNER_LABELS = {"igp2": "IGP2", "igp2-map": "IGP2-MAP", "cvel": "CVel", "cvel-avg": "CVel-Avg", "cons": "Cons",
                   "sh-cvel": "SH-CVel"}
-FAILURES = ("off_route", "stuck", "timeout", "error")
+#: The outcomes counted as failures: every outcome but reached and collision, so the three rates add up.
+FAILURES = tuple(o for o in OUTCOMES if o not in ("reached", "collision"))
 #: The vehicle whose true-goal probability the goal figure shows (the paper's V1).
 GOAL_VEHICLE = "V1"
 #: Planners whose goals.csv feed the goal figure, first found wins.
@@ -34,25 +37,33 @@ class ReportError(Exception):
 
 
 # -- reading ---------------------------------------------------------------------------------
-def load_results(path) -> pd.DataFrame:
-    """results.csv as a DataFrame with typed columns (numbers as floats, collision as bool)."""
+def _warn_on_stderr(message: str) -> None:
+    print(f"igp2-sumo: warning: {message}", file=sys.stderr)
+
+
+def load_results(path, warn: Callable[[str], None] = _warn_on_stderr) -> pd.DataFrame:
+    """results.csv read by the sweep's rules (`read_results`) as a DataFrame with typed columns.
+
+    Numbers become floats, collision a bool; a dropped partial last line and runs whose row
+    was replaced by a later one are passed to `warn` (one line each).
+    """
     path = Path(path)
     if not path.is_file():
         raise ReportError(f"{path}: results file not found")
     try:
-        frame = pd.read_csv(path, dtype=str, keep_default_na=False)
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise ReportError(f"{path}: not a readable CSV ({' '.join(str(exc).split())})") from None
-    missing = [c for c in RESULT_COLUMNS if c not in frame.columns]
-    if missing:
-        raise ReportError(f"{path}: not a sweep results file (missing columns: {', '.join(missing)})")
-    if frame.empty:
+        table = read_results(path)
+    except ResultsError as exc:
+        raise ReportError(str(exc)) from None
+    for line in table.warnings(path):
+        warn(line)
+    if not table.rows:
         raise ReportError(f"{path}: holds no runs")
+    frame = pd.DataFrame(list(table.rows), columns=list(RESULT_COLUMNS))
     for column in ("driving_time_s", "steps", "wall_time_s", "planning_time_mean_s", "planning_time_max_s"):
         frame[column] = pd.to_numeric(frame[column], errors="coerce")
     frame["collision"] = frame["collision"].str.lower().eq("true")
-    frame["instance"] = pd.to_numeric(frame["instance"], errors="coerce").astype("Int64")
-    frame["seed"] = pd.to_numeric(frame["seed"], errors="coerce").astype("Int64")
+    frame["instance"] = frame["instance"].astype(int).astype("Int64")
+    frame["seed"] = frame["seed"].astype(int).astype("Int64")
     return frame
 
 
@@ -155,6 +166,18 @@ def _pct(value: float) -> str:
     return f"{100.0 * value:.1f}%"
 
 
+def _pcts_adding_up(counts: list[int]) -> list[str]:
+    """Shares of `counts` as percentages to 0.1 % that add up to 100.0 % (largest remainder)."""
+    total = sum(counts)
+    if total == 0:
+        return ["—"] * len(counts)
+    exact = [1000 * c / total for c in counts]   # in tenths of a percent
+    tenths = [math.floor(e) for e in exact]
+    for i in sorted(range(len(counts)), key=lambda i: exact[i] - tenths[i], reverse=True)[:1000 - sum(tenths)]:
+        tenths[i] += 1
+    return [f"{t / 10:.1f}%" for t in tenths]
+
+
 def _markdown(header: list[str], rows: list[list[str]]) -> str:
     lines = ["| " + " | ".join(header) + " |", "|" + "|".join(" --- " for _ in header) + "|"]
     lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
@@ -190,11 +213,13 @@ def summary_markdown(frame: pd.DataFrame, source: str, figures: list[str]) -> st
         parts.append("Runs that reached the goal / runs:\n")
         parts.append(_pivot_markdown(times, lambda r: f"{r.reached}/{r.runs}") + "\n")
     outcomes = outcome_table(frame)
-    parts.append("## Outcomes\n\nSuccess = reached the goal; failure = off_route, stuck, timeout or error.\n")
+    parts.append(f"## Outcomes\n\nSuccess = reached the goal; failure = {', '.join(FAILURES[:-1])} or "
+                 f"{FAILURES[-1]}. The three rates add up to 100% (rounded by largest remainder).\n")
     parts.append(_markdown(
-        ["scenario", "planner", "runs", "success", "collision", "failure", "off_route", "stuck", "timeout", "error"],
-        [[r.scenario, _label(r.planner), r.runs, _pct(r.success_rate), _pct(r.collision_rate), _pct(r.failure_rate),
-          r.off_route, r.stuck, r.timeout, r.error] for r in outcomes.itertuples(index=False)]) + "\n")
+        ["scenario", "planner", "runs", "success", "collision", "failure", *FAILURES],
+        [[r.scenario, _label(r.planner), r.runs,
+          *_pcts_adding_up([r.reached, r.collision, sum(getattr(r, name) for name in FAILURES)]),
+          *(getattr(r, name) for name in FAILURES)] for r in outcomes.itertuples(index=False)]) + "\n")
     irrational = outcomes[outcomes["scenario"].map(is_irrational)]
     if not irrational.empty:
         parts.append("## Irrational variants: collision rate\n\nV1 slows down, then accelerates and goes "

@@ -12,7 +12,9 @@ import csv
 import errno
 import fcntl
 import io
+import math
 import os
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Mapping
 
@@ -24,6 +26,10 @@ RESULT_COLUMNS = ("experiment", "config", "scenario", "planner", "instance", "se
 KEY_COLUMNS = ("config", "planner", "instance", "seed", "param_hash")
 #: The columns that depend only on the run's inputs (identical for a repeated deterministic run).
 OUTCOME_COLUMNS = ("outcome", "driving_time_s", "collision", "steps")
+#: The outcomes a run can end with (as run.OUTCOMES, which imports SUMO: not imported here).
+OUTCOMES = ("reached", "collision", "off_route", "stuck", "timeout", "error")
+#: Columns holding a number, or nothing (a run that broke before it measured them).
+NUMBER_COLUMNS = ("steps", "wall_time_s", "planning_time_mean_s", "planning_time_max_s")
 
 RunKey = tuple[str, str, str, str, str]
 
@@ -90,21 +96,117 @@ def repair(path: Path) -> bool:
     return True
 
 
-def read_rows(path: Path) -> list[dict[str, str]]:
-    """The complete rows of a results file (a trailing partial line is ignored); [] if missing."""
+@dataclass(frozen=True)
+class ResultsTable:
+    """The rows of a results file read by the sweep's rules: complete lines, checked, one row per key."""
+
+    rows: tuple[dict[str, str], ...]              # in file order of each key's last row
+    partial_line: int | None = None               # line number of a dropped partial last line
+    replaced: tuple[tuple[RunKey, int, int], ...] = ()   # (key, earlier line, later line) per replaced row
+
+    def warnings(self, path) -> list[str]:
+        """One line per thing a reader should know: a dropped partial line, rows replaced by later ones."""
+        lines = []
+        if self.partial_line is not None:
+            lines.append(f"{path}: line {self.partial_line} is incomplete (a sweep was killed while writing it, "
+                         f"or is writing it now); ignored, as the next sweep would drop it")
+        if self.replaced:
+            key, earlier, later = self.replaced[0]
+            more = f" and {len(self.replaced) - 1} more" if len(self.replaced) > 1 else ""
+            lines.append(f"{path}: {len(self.replaced)} run(s) appear more than once; the last row of a run "
+                         f"counts (line {later} replaces line {earlier}{more})")
+        return lines
+
+
+def _number(text: str) -> bool:
+    try:
+        return math.isfinite(float(text))
+    except ValueError:
+        return False
+
+
+def _integer(text: str) -> bool:
+    try:
+        int(text)
+    except ValueError:
+        return False
+    return True
+
+
+def row_problem(row: Mapping[str, str]) -> str | None:
+    """Why `row` (text fields) is not a row the sweep writes, or None when it is."""
+    for column in KEY_COLUMNS:
+        if not row[column]:
+            return f"empty {column}"
+    for column in ("instance", "seed"):
+        if not _integer(row[column]):
+            return f"{column} {row[column]!r} is not an integer"
+    if row["outcome"] not in OUTCOMES:
+        return f"unknown outcome {row['outcome']!r} (one of {', '.join(OUTCOMES)})"
+    driving = row["driving_time_s"]
+    if driving or row["outcome"] != "error":   # only a run that broke may have no driving time
+        if not _number(driving) or float(driving) < 0:
+            return f"driving_time_s {driving!r} is not a number of seconds >= 0"
+    if row["collision"].lower() not in ("true", "false"):
+        return f"collision {row['collision']!r} is neither true nor false"
+    for column in NUMBER_COLUMNS:
+        if row[column] and not _number(row[column]):
+            return f"{column} {row[column]!r} is not a number"
+    return None
+
+
+def read_results(path: Path) -> ResultsTable:
+    """The rows of a results file by the sweep's rules; ResultsError (file and line) for a malformed one.
+
+    A trailing partial line (a write cut by a kill) is left out and reported in `partial_line`;
+    when a run's key appears on several lines the last line counts, as `--retry-errors`
+    replaces a run's row; blank lines are skipped. A missing or empty file has no rows.
+    """
     path = Path(path)
     if not path.exists():
-        return []
-    text = path.read_text()
-    if text and not text.endswith("\n"):
-        text = text[: text.rfind("\n") + 1]
-    lines = text.splitlines()
+        return ResultsTable(())
+    try:
+        text = path.read_text()
+    except UnicodeDecodeError:
+        raise ResultsError(f"{path}: not a sweep results file (not text)") from None
+    except OSError as exc:
+        raise ResultsError(f"{path}: cannot read ({exc.strerror or exc})") from None
+    lines = text.split("\n")
+    partial = None
+    if lines[-1]:
+        partial = len(lines)
+    lines.pop()   # after the last newline: empty, or the partial line
     if not lines:
-        return []
-    header = next(csv.reader([lines[0]]))
+        return ResultsTable((), partial)
+    header = next(csv.reader([lines[0]]), [])
     if tuple(header) != RESULT_COLUMNS:
         raise ResultsError(f"{path}: not a sweep results file (its columns are {','.join(header)[:120]})")
-    return [dict(zip(RESULT_COLUMNS, fields)) for fields in csv.reader(lines[1:]) if fields]
+    rows: dict[RunKey, dict[str, str]] = {}
+    first_line: dict[RunKey, int] = {}
+    replaced = []
+    for number, line in enumerate(lines[1:], start=2):
+        if not line.strip():
+            continue
+        fields = next(csv.reader([line]))
+        if len(fields) != len(RESULT_COLUMNS):
+            raise ResultsError(f"{path}: line {number}: {len(fields)} fields where a results row has "
+                               f"{len(RESULT_COLUMNS)}; fix or delete the line")
+        row = dict(zip(RESULT_COLUMNS, fields))
+        problem = row_problem(row)
+        if problem:
+            raise ResultsError(f"{path}: line {number}: {problem}; fix or delete the line")
+        key = row_key(row)
+        if key in rows:
+            replaced.append((key, first_line[key], number))
+            del rows[key]   # the later row takes the earlier one's place at the end
+        rows[key] = row
+        first_line[key] = number
+    return ResultsTable(tuple(rows.values()), partial, tuple(replaced))
+
+
+def read_rows(path: Path) -> list[dict[str, str]]:
+    """The rows of a results file (`read_results`: checked, one per run, a partial last line ignored)."""
+    return list(read_results(path).rows)
 
 
 class ResultsFile:
