@@ -1,8 +1,10 @@
 """`igp2-sumo report`: the paper's tables and figures from a sweep's results.csv (and its artifacts).
 
-Every number comes from the CSV through pandas. Scenario names decide the sections: a name
-with a '/' is a town route ('town1/route_03'), one containing 'irrational' an irrational
-variant, one containing 'occluded' an occluded variant (dashed in the goal figure).
+Every number comes from the CSV, read by the sweep's own rules (`results.read_results`: a
+partial last line dropped with a warning, malformed rows refused, one row per run), then
+pandas. Scenario names decide the sections: a name with a '/' is a town route
+('town1/route_03'), one containing 'irrational' an irrational variant, one containing
+'occluded' an occluded variant (dashed in the goal figure).
 Writes summary.md, the tables as CSV, and PNG figures (matplotlib, Agg backend).
 """
 
@@ -301,7 +303,12 @@ def true_goal_series(run_dir: Path, vehicle: str = GOAL_VEHICLE) -> pd.DataFrame
 
 
 def goal_probability_table(frame: pd.DataFrame, artifacts: Path, vehicle: str = GOAL_VEHICLE) -> pd.DataFrame:
-    """Mean P(true goal) of `vehicle` over instances per scenario and time since the start [s]."""
+    """Mean P(true goal) of `vehicle` over instances per scenario and time since the start [s].
+
+    `runs` is how many runs the mean is over, `of_runs` how many runs of the scenario have a
+    series at all; `shown` is false from the first point on where fewer than half of them
+    remain (the figure stops the line there).
+    """
     scenarios = frame[~frame["scenario"].map(is_town) & ~frame["scenario"].map(is_irrational)]
     rows = []
     for scenario, group in scenarios.groupby("scenario", sort=False):
@@ -313,80 +320,127 @@ def goal_probability_table(frame: pd.DataFrame, artifacts: Path, vehicle: str = 
                 stacked = pd.concat(series, ignore_index=True)
                 stacked["time_s"] = stacked["time_s"].round(1)
                 means = stacked.groupby("time_s")["probability"].agg(["mean", "count"]).reset_index()
+                shown = True
                 for r in means.itertuples(index=False):
+                    shown = shown and 2 * int(r.count) >= len(series)
                     rows.append({"scenario": scenario, "planner": planner, "time_s": r.time_s,
-                                 "mean_probability": r.mean, "runs": int(r.count)})
+                                 "mean_probability": r.mean, "runs": int(r.count), "of_runs": len(series),
+                                 "shown": shown})
                 break
-    return pd.DataFrame(rows, columns=["scenario", "planner", "time_s", "mean_probability", "runs"])
+    return pd.DataFrame(rows, columns=["scenario", "planner", "time_s", "mean_probability", "runs", "of_runs",
+                                       "shown"])
 
 
 # -- figures ---------------------------------------------------------------------------------
 def _figure(width: float, height: float):
     from matplotlib.figure import Figure
 
-    return Figure(figsize=(width, height), dpi=120)
+    return Figure(figsize=(width, height), dpi=120, layout="constrained")
 
 
-def plot_driving_times(table: pd.DataFrame, path: Path, title: str) -> None:
-    """Grouped bars of mean driving time with standard-error bars, per scenario and planner."""
+def _colour(planner: str, k: int) -> str:
+    return f"C{PLANNER_ORDER.index(planner) if planner in PLANNER_ORDER else k}"
+
+
+def _scenario_tick(scenario: str) -> str:
+    return scenario.upper() if re.fullmatch(r"s\d+", scenario) else scenario
+
+
+def plot_driving_times(table: pd.DataFrame, path: Path, title: str):
+    """Grouped bars of mean driving time with standard-error bars, per scenario and planner; the Figure.
+
+    Above each bar: reached / runs (the mean is over the reached runs); x at 0 where none reached.
+    """
     scenarios = sorted(table["scenario"].unique(), key=_natural)
     planners = sorted(table["planner"].unique(), key=_planner_rank)
-    fig = _figure(max(5.0, 1.2 * len(scenarios) + 2.5), 3.6)
+    fig = _figure(max(5.5, 1.3 * len(scenarios) + 3.0), 3.8)
     ax = fig.add_subplot()
     width = 0.8 / max(len(planners), 1)
     index = {(r.scenario, r.planner): r for r in table.itertuples(index=False)}
+    top = max([r.mean_s + (r.se_s if math.isfinite(r.se_s) else 0.0) for r in index.values() if r.reached] or [1.0])
     for k, planner in enumerate(planners):
-        xs, means, errors = [], [], []
+        xs, means, errors, failed = [], [], [], []
+        colour = _colour(planner, k)
         for i, scenario in enumerate(scenarios):
             r = index.get((scenario, planner))
-            if r is not None and r.reached:
-                xs.append(i - 0.4 + width * (k + 0.5))
+            if r is None:
+                continue
+            x = i - 0.4 + width * (k + 0.5)
+            error = r.se_s if r.reached and math.isfinite(r.se_s) else 0.0
+            if r.reached:
+                xs.append(x)
                 means.append(r.mean_s)
-                errors.append(r.se_s if math.isfinite(r.se_s) else 0.0)
-        colour = f"C{PLANNER_ORDER.index(planner) if planner in PLANNER_ORDER else k}"
+                errors.append(error)
+            else:
+                failed.append(x)
+            ax.text(x, (r.mean_s + error if r.reached else 0.0) + 0.015 * top, f"{r.reached}/{r.runs}",
+                    ha="center", va="bottom", fontsize="x-small")
         ax.bar(xs, means, width, yerr=errors if any(errors) else None, capsize=3, color=colour,
                label=_label(planner))
+        if failed:
+            ax.plot(failed, [0.0] * len(failed), "x", color=colour, markersize=7, clip_on=False)
     ax.set_xticks(range(len(scenarios)))
-    ax.set_xticklabels([s.upper() if re.fullmatch(r"s\d+", s) else s for s in scenarios], rotation=0)
+    ax.set_xticklabels([_scenario_tick(s) for s in scenarios], rotation=0)
+    ax.set_xlabel("scenario (above each bar: runs that reached the goal / runs)")
     ax.set_ylabel("driving time [s]")
+    ax.set_ylim(0.0, top * 1.12)
     ax.set_title(title)
-    ax.legend(fontsize="small", ncol=min(len(planners), 3))
+    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.grid(axis="y", alpha=0.3)
-    fig.tight_layout()
     fig.savefig(path)
+    return fig
 
 
-def plot_goal_probability(table: pd.DataFrame, path: Path, vehicle: str = GOAL_VEHICLE) -> None:
-    """Mean probability of the true goal over time, one line per scenario (occluded variants dashed)."""
-    fig = _figure(5.5, 3.4)
-    ax = fig.add_subplot()
+def plot_goal_probability(table: pd.DataFrame, path: Path, vehicle: str = GOAL_VEHICLE):
+    """Mean probability of the true goal over time, one line per scenario (occluded variants dashed),
+    above the number of runs each point averages; the Figure.
+
+    A line stops where fewer than half of its runs remain (column `shown`); the lower panel
+    shows the count of every point.
+    """
+    fig = _figure(6.5, 4.4)
+    top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=(3, 1))
     bases = sorted({base_scenario(s) for s in table["scenario"]}, key=_natural)
     colours = {b: f"C{i % 10}" for i, b in enumerate(bases)}
     for scenario in sorted(table["scenario"].unique(), key=_natural):
         data = table[table["scenario"] == scenario].sort_values("time_s")
         base = base_scenario(scenario)
-        name = base.upper() if re.fullmatch(r"s\d+", base) else base
-        ax.plot(data["time_s"], data["mean_probability"], color=colours[base],
-                linestyle="--" if is_occluded(scenario) else "-", marker=".",
-                label=f"{name} (occluded)" if is_occluded(scenario) else name)
-    ax.set_xlabel("time since the start [s]")
-    ax.set_ylabel(f"P(true goal of {vehicle})")
-    ax.set_ylim(0.0, 1.02)
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize="small")
-    ax.set_title("Average probability of the true goal")
-    fig.tight_layout()
+        name = _scenario_tick(base) + (" (occluded)" if is_occluded(scenario) else "")
+        style = dict(color=colours[base], linestyle="--" if is_occluded(scenario) else "-", marker=".")
+        shown = data[data["shown"].astype(bool)]
+        top.plot(shown["time_s"], shown["mean_probability"], label=f"{name}, {int(data['of_runs'].iloc[0])} runs",
+                 **style)
+        bottom.plot(data["time_s"], data["runs"], label=name, **style)
+    top.set_ylabel(f"P(true goal of {vehicle})")
+    top.set_ylim(0.0, 1.02)
+    top.grid(alpha=0.3)
+    top.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    top.set_title("Average probability of the true goal")
+    from matplotlib.ticker import MaxNLocator
+
+    bottom.yaxis.set_major_locator(MaxNLocator(integer=True, nbins=4))
+    bottom.set_ylim(0, max(1, int(table["of_runs"].max()) if len(table) else 1) * 1.1)
+    bottom.set_ylabel("runs")
+    bottom.set_xlabel("time since the start [s]")
+    bottom.grid(alpha=0.3)
+    bottom.set_title("runs averaged per point (a line above stops where fewer than half remain)",
+                     fontsize="small")
     fig.savefig(path)
+    return fig
 
 
-def plot_towns(table: pd.DataFrame, path: Path) -> None:
-    """Per town, bars of the driving time per route and planner (x where no run reached the end)."""
+def plot_towns(table: pd.DataFrame, path: Path):
+    """Per town, bars of the driving time per route and planner (x where no run reached the end); the Figure.
+
+    One legend for all towns, outside the axes, so it covers no bar.
+    """
     towns = sorted(table["town"].unique(), key=_natural)
     planners = sorted(table["planner"].unique(), key=_planner_rank)
-    fig = _figure(5.0 * len(towns), 3.4)
+    fig = _figure(4.6 * len(towns) + 1.3, 3.6)
     width = 0.8 / max(len(planners), 1)
-    for t, town in enumerate(towns):
-        ax = fig.add_subplot(1, len(towns), t + 1)
+    axes = fig.subplots(1, len(towns), squeeze=False)[0]
+    handles = {}
+    for ax, town in zip(axes, towns):
         group = table[table["town"] == town]
         routes = sorted(group["route"].unique(), key=_natural)
         index = {(r.route, r.planner): r for r in group.itertuples(index=False)}
@@ -401,9 +455,10 @@ def plot_towns(table: pd.DataFrame, path: Path) -> None:
                     errors.append(r.se_s if math.isfinite(r.se_s) else 0.0)
                 elif r is not None:
                     failed.append(x)
-            colour = f"C{PLANNER_ORDER.index(planner) if planner in PLANNER_ORDER else k}"
-            ax.bar(xs, means, width, yerr=errors if any(errors) else None, capsize=2, color=colour,
-                   label=_label(planner))
+            colour = _colour(planner, k)
+            bars = ax.bar(xs, means, width, yerr=errors if any(errors) else None, capsize=2, color=colour,
+                          label=_label(planner))
+            handles.setdefault(planner, bars)
             if failed:
                 ax.plot(failed, [0.0] * len(failed), "x", color=colour, markersize=7, clip_on=False)
         ax.set_xticks(range(len(routes)))
@@ -412,9 +467,10 @@ def plot_towns(table: pd.DataFrame, path: Path) -> None:
         ax.set_ylabel("driving time [s]")
         ax.set_title(town)
         ax.grid(axis="y", alpha=0.3)
-        ax.legend(fontsize="small")
-    fig.tight_layout()
+    fig.legend([handles[p] for p in planners], [_label(p) for p in planners], loc="outside right upper",
+               fontsize="small")
     fig.savefig(path)
+    return fig
 
 
 # -- the report ------------------------------------------------------------------------------
