@@ -374,7 +374,7 @@ def plot_driving_times(table: pd.DataFrame, path: Path, title: str):
             else:
                 failed.append(x)
             ax.text(x, (r.mean_s + error if r.reached else 0.0) + 0.015 * top, f"{r.reached}/{r.runs}",
-                    ha="center", va="bottom", fontsize="x-small")
+                    ha="center", va="bottom", rotation=90, fontsize="x-small")   # upright ones collide
         ax.bar(xs, means, width, yerr=errors if any(errors) else None, capsize=3, color=colour,
                label=_label(planner))
         if failed:
@@ -383,7 +383,7 @@ def plot_driving_times(table: pd.DataFrame, path: Path, title: str):
     ax.set_xticklabels([_scenario_tick(s) for s in scenarios], rotation=0)
     ax.set_xlabel("scenario (above each bar: runs that reached the goal / runs)")
     ax.set_ylabel("driving time [s]")
-    ax.set_ylim(0.0, top * 1.12)
+    ax.set_ylim(0.0, top * 1.25)
     ax.set_title(title)
     ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.grid(axis="y", alpha=0.3)
