@@ -64,11 +64,12 @@ def test_a_partial_last_line_is_dropped_with_one_warning(tmp_path):
 
 @pytest.mark.parametrize("line, problem", [
     ("this is not a row\n", "1 fields where a results row has 16"),
+    ('"' + "x" * 200_000 + '"\n', "not a CSV row (field larger than field limit"),
     (format_row(result(instance=5)).replace(",10.000,", ",fast,"), "driving_time_s 'fast' is not a number"),
     (format_row(result(instance=5)).replace(",reached,", ",crashed,"), "unknown outcome 'crashed'"),
     (format_row(result(instance=5, driving_time=None)), "driving_time_s '' is not a number"),
     (format_row(result(instance=5)).replace(",5,0,abc,", ",one,0,abc,"), "instance 'one' is not an integer"),
-])
+], ids=["garbage", "huge-field", "driving-time-text", "unknown-outcome", "no-driving-time", "instance-text"])
 def test_a_malformed_row_is_refused_naming_file_and_line(tmp_path, line, problem):
     results = write_results(tmp_path / "r.csv", [result(instance=1), result(instance=2)])
     with open(results, "a") as handle:
@@ -88,7 +89,9 @@ def test_a_run_that_appears_twice_counts_once_by_its_last_row(tmp_path):
     results = write_results(tmp_path / "r.csv", rows)
     done = cli("report", results, "--out", tmp_path / "rep", cwd=tmp_path)
     assert done.returncode == 0, done.stderr
-    assert len(done.stderr.splitlines()) == 1 and "line 4 replaces line 2" in done.stderr
+    assert len(done.stderr.splitlines()) == 1
+    assert "1 row was replaced by a later row of the same run" in done.stderr
+    assert "line 4 replaces line 2: s1.sumocfg igp2 1 0 abc" in done.stderr
     outcomes = outcomes_of(tmp_path / "rep")
     assert outcomes.loc[("s1", "igp2"), "runs"] == 2 and outcomes.loc[("s1", "igp2"), "error"] == 0
     times = pd.read_csv(tmp_path / "rep" / "driving_times.csv").set_index(["scenario", "planner"])

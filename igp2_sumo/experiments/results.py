@@ -1,9 +1,10 @@
-"""results.csv of a sweep: one line per finished run, appended atomically, read back for resuming.
+"""results.csv of a sweep: one line per finished run, appended atomically, read back for resuming and reports.
 
 Each row is one physical line (fields never contain a newline) written with a single
 `os.write` on an O_APPEND descriptor and fsync'd, so a sweep killed at any moment leaves at
 most a trailing partial line, which the next opening drops. One sweep at a time holds an
-exclusive lock on the file.
+exclusive lock on the file. `read_results` is the one reader of the file, for the sweep and
+for `report`: checked rows, one per run.
 """
 
 from __future__ import annotations
@@ -112,9 +113,10 @@ class ResultsTable:
                          f"or is writing it now); ignored, as the next sweep would drop it")
         if self.replaced:
             key, earlier, later = self.replaced[0]
-            more = f" and {len(self.replaced) - 1} more" if len(self.replaced) > 1 else ""
-            lines.append(f"{path}: {len(self.replaced)} run(s) appear more than once; the last row of a run "
-                         f"counts (line {later} replaces line {earlier}{more})")
+            count = len(self.replaced)
+            more = f"; {count - 1} more" if count > 1 else ""
+            lines.append(f"{path}: {count} {'row was' if count == 1 else 'rows were'} replaced by a later row of "
+                         f"the same run, which counts (line {later} replaces line {earlier}: {' '.join(key)}{more})")
         return lines
 
 
@@ -133,6 +135,11 @@ def _integer(text: str) -> bool:
     return True
 
 
+def _shown(text: str, limit: int = 40) -> str:
+    """A field for an error message: quoted, cut to `limit` characters."""
+    return repr(text if len(text) <= limit else text[:limit] + "...")
+
+
 def row_problem(row: Mapping[str, str]) -> str | None:
     """Why `row` (text fields) is not a row the sweep writes, or None when it is."""
     for column in KEY_COLUMNS:
@@ -140,18 +147,18 @@ def row_problem(row: Mapping[str, str]) -> str | None:
             return f"empty {column}"
     for column in ("instance", "seed"):
         if not _integer(row[column]):
-            return f"{column} {row[column]!r} is not an integer"
+            return f"{column} {_shown(row[column])} is not an integer"
     if row["outcome"] not in OUTCOMES:
-        return f"unknown outcome {row['outcome']!r} (one of {', '.join(OUTCOMES)})"
+        return f"unknown outcome {_shown(row['outcome'])} (one of {', '.join(OUTCOMES)})"
     driving = row["driving_time_s"]
     if driving or row["outcome"] != "error":   # only a run that broke may have no driving time
         if not _number(driving) or float(driving) < 0:
-            return f"driving_time_s {driving!r} is not a number of seconds >= 0"
+            return f"driving_time_s {_shown(driving)} is not a number of seconds >= 0"
     if row["collision"].lower() not in ("true", "false"):
-        return f"collision {row['collision']!r} is neither true nor false"
+        return f"collision {_shown(row['collision'])} is neither true nor false"
     for column in NUMBER_COLUMNS:
         if row[column] and not _number(row[column]):
-            return f"{column} {row[column]!r} is not a number"
+            return f"{column} {_shown(row[column])} is not a number"
     return None
 
 
@@ -178,16 +185,22 @@ def read_results(path: Path) -> ResultsTable:
     lines.pop()   # after the last newline: empty, or the partial line
     if not lines:
         return ResultsTable((), partial)
-    header = next(csv.reader([lines[0]]), [])
+    try:
+        header = next(csv.reader([lines[0]]), [])
+    except csv.Error as exc:
+        raise ResultsError(f"{path}: not a sweep results file (line 1: {exc})") from None
     if tuple(header) != RESULT_COLUMNS:
         raise ResultsError(f"{path}: not a sweep results file (its columns are {','.join(header)[:120]})")
     rows: dict[RunKey, dict[str, str]] = {}
-    first_line: dict[RunKey, int] = {}
+    line_of: dict[RunKey, int] = {}
     replaced = []
     for number, line in enumerate(lines[1:], start=2):
         if not line.strip():
             continue
-        fields = next(csv.reader([line]))
+        try:
+            fields = next(csv.reader([line]))
+        except csv.Error as exc:
+            raise ResultsError(f"{path}: line {number}: not a CSV row ({exc}); fix or delete the line") from None
         if len(fields) != len(RESULT_COLUMNS):
             raise ResultsError(f"{path}: line {number}: {len(fields)} fields where a results row has "
                                f"{len(RESULT_COLUMNS)}; fix or delete the line")
@@ -197,10 +210,10 @@ def read_results(path: Path) -> ResultsTable:
             raise ResultsError(f"{path}: line {number}: {problem}; fix or delete the line")
         key = row_key(row)
         if key in rows:
-            replaced.append((key, first_line[key], number))
+            replaced.append((key, line_of[key], number))
             del rows[key]   # the later row takes the earlier one's place at the end
         rows[key] = row
-        first_line[key] = number
+        line_of[key] = number
     return ResultsTable(tuple(rows.values()), partial, tuple(replaced))
 
 
