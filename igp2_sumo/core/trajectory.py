@@ -265,6 +265,12 @@ class Trajectory:
         """The same motion with every time shifted by dt [s]."""
         return Trajectory._own(self.t + dt, self.x, self.y, self.heading, self.speed, self.acceleration, self.dims)
 
+    def same_course(self, other: "Trajectory") -> bool:
+        """Whether both end at the same time (1 ms) and place (5 cm) after the same path length
+        (5 cm): the same plan, e.g. found twice by a search or re-evaluated from two starts."""
+        return (abs(self.end_time - other.end_time) < 1e-3 and abs(self.path_length - other.path_length) < 0.05
+                and float(np.hypot(self.x[-1] - other.x[-1], self.y[-1] - other.y[-1])) < 0.05)
+
 
 def path_heading(xy: np.ndarray) -> np.ndarray:
     """Heading [rad] along a path of points (forward differences, last repeated)."""

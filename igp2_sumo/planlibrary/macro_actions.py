@@ -13,6 +13,7 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
@@ -125,8 +126,13 @@ class MacroAction:
             return None
         raise ValueError(f"unknown macro action {self.kind}")
 
-    def open_loop(self, state: AgentState, context: DrivingContext) -> tuple[Trajectory, list[Maneuver]]:
-        """The planned trajectory of the whole macro action (others follow their predictions)."""
+    def open_loop(self, state: AgentState, context: DrivingContext,
+                  on_maneuver: Callable[[Maneuver, Trajectory, Trajectory], None] | None = None
+                  ) -> tuple[Trajectory, list[Maneuver]]:
+        """The planned trajectory of the whole macro action (others follow their predictions).
+
+        `on_maneuver(maneuver, piece, so_far)`, if given, is called after each maneuver with its
+        own trajectory and the macro action's trajectory up to its end (to record what it did)."""
         traj: Trajectory | None = None
         maneuvers = []
         current = state
@@ -137,6 +143,8 @@ class MacroAction:
             piece = maneuver.open_loop(current, context)
             maneuvers.append(maneuver)
             traj = piece if traj is None else traj.concat(piece)
+            if on_maneuver is not None:
+                on_maneuver(maneuver, piece, traj)
             current = traj.final_state
         if traj is None:
             raise ManeuverNotApplicable(f"{self.name}: nothing to do from here")
