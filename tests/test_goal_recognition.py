@@ -151,7 +151,7 @@ def test_occluded_lane_change_is_filled_and_the_true_goal_still_wins(runs, name,
     _check_distribution(res)
     assert res.most_probable_goal().name == true_goal, res.explain()
     # The filled history is continuous: no jump longer than a few metres between samples.
-    from igp2_sumo.recognition.goal_recognition import fill_gaps
+    from igp2_sumo.recognition.occlusion import fill_gaps
 
     ctx = DrivingContext(run.recording.road_map, recognition_maneuver_params())
     filled = fill_gaps(before, agent.gaps, ctx)
@@ -391,7 +391,8 @@ def test_plans_are_searched_again_when_the_situation_changes(recordings):
 def test_a_plan_that_no_longer_applies_is_searched_again(recordings):
     """follow_plan gives no plan once the exit a plan takes is behind the vehicle (the
     recogniser then searches)."""
-    from igp2_sumo.recognition.astar import completion, follow_plan, multi_goal_search
+    from igp2_sumo.recognition.astar import follow_plan, multi_goal_search
+    from igp2_sumo.recognition.completion import completion
 
     rec = recordings["s1"]
     road_map = rec.road_map
@@ -456,7 +457,8 @@ def test_reused_plans_give_the_probabilities_of_a_fresh_search_on_town_frames(to
 
 
 def test_multi_goal_search_finds_the_plans_of_one_search_per_goal(recordings):
-    from igp2_sumo.recognition.astar import AStarParams, astar_search, completion, multi_goal_search
+    from igp2_sumo.recognition.astar import AStarParams, astar_search, multi_goal_search
+    from igp2_sumo.recognition.completion import completion
 
     checked = 0
     for name in SCENARIOS:
@@ -513,8 +515,9 @@ def test_frame_predictions_and_shared_monitors_answer_as_per_vehicle_ones(record
 
 
 def test_piecewise_smoothing_is_close_to_smoothing_the_whole_plan_and_its_pieces_come_back(recordings):
-    from igp2_sumo.recognition.astar import completion, multi_goal_search
-    from igp2_sumo.recognition.goal_recognition import PiecewiseSmoother, _smooth
+    from igp2_sumo.recognition.astar import multi_goal_search
+    from igp2_sumo.recognition.completion import completion
+    from igp2_sumo.recognition.piecewise_smoothing import PiecewiseSmoother, smooth_from
     from igp2_sumo.core.reward import reward
 
     rec = recordings["s3"]
@@ -528,16 +531,16 @@ def test_piecewise_smoothing_is_close_to_smoothing_the_whole_plan_and_its_pieces
     plans = [r.plans[0] for r in multi_goal_search(start, goals, ctx) if r.plans]
     assert len(plans) >= 3 and any(p.boundaries for p in plans)
     for plan in plans:
-        whole, _ = _smooth(recogniser.smoother, plan.trajectory, 1, None)
+        whole, _ = smooth_from(recogniser.smoother, plan.trajectory, 1, None)
         piecewise, status = pieces.smooth(plan.trajectory, plan.boundaries)
         assert status == "converged"
         assert np.allclose(piecewise.x, plan.trajectory.x) and np.all(np.diff(piecewise.t) >= 0)
         assert piecewise.duration == pytest.approx(whole.duration, abs=0.3)
         assert reward(piecewise).total == pytest.approx(reward(whole).total, abs=0.3)
     # the same plans again: every piece is taken from the memo
-    from igp2_sumo.recognition.goal_recognition import _Clock
+    from igp2_sumo.recognition.clock import ActivityClock
 
-    clock = _Clock()
+    clock = ActivityClock()
     for plan in plans:
         pieces.smooth(plan.trajectory, plan.boundaries, clock)
     assert clock.smoothings == 0 and clock.smoothings_reused >= len(plans)
@@ -575,8 +578,10 @@ def test_a_piece_a_few_centimetres_off_a_solved_one_is_taken_from_that_solve(rec
     within `near_arc` of a solved piece (and the same rounded speeds and times) the solve is
     reused; with near_arc = 0 only exact keys are and it is solved again."""
     from igp2_sumo.core.trajectory import Trajectory
-    from igp2_sumo.recognition.astar import completion, multi_goal_search
-    from igp2_sumo.recognition.goal_recognition import PiecewiseSmoother, _Clock
+    from igp2_sumo.recognition.astar import multi_goal_search
+    from igp2_sumo.recognition.clock import ActivityClock
+    from igp2_sumo.recognition.completion import completion
+    from igp2_sumo.recognition.piecewise_smoothing import PiecewiseSmoother
 
     rec = recordings["s3"]
     recogniser = GoalRecogniser(rec.road_map)
@@ -595,7 +600,7 @@ def test_a_piece_a_few_centimetres_off_a_solved_one_is_taken_from_that_solve(rec
     for near, expect_new in ((0.05, False), (0.0, True)):
         pieces = PiecewiseSmoother(recogniser.smoother, near_arc=near)
         first = [pieces.smooth(plan.trajectory, plan.boundaries)[0] for plan in plans]
-        clock = _Clock()
+        clock = ActivityClock()
         again = [pieces.smooth(crept(plan.trajectory, 0.02), plan.boundaries, clock)[0] for plan in plans]
         assert (clock.smoothings > 0) == expect_new
         if not expect_new:

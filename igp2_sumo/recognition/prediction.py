@@ -209,7 +209,7 @@ class FrameMonitors:
         return np.flatnonzero(hit)
 
     def monitor(self, connection, signal, policy, params, steps: int, rows) -> GiveWayMonitor:
-        key = (id(connection), signal, policy, params, steps)
+        key = (connection, signal, policy, params, steps)      # connections compare by identity
         found = self._full.get(key)
         if found is None:
             zone = conflict_zone(connection, params)
@@ -230,12 +230,11 @@ class SharedMonitorContext(DrivingContext):
         self.rows = tuple(rows)
 
     def monitor(self, connection):
-        key = id(connection)
-        mon = self._monitors.get(key)
+        mon = self._monitors.get(connection)       # keyed on the connection itself (identity)
         if mon is None:
             mon = self.frame_monitors.monitor(connection, self.signal_of(connection), self.give_way_policy,
                                               self.params.give_way, self.horizon_steps, self.rows)
-            self._monitors[key] = mon
+            self._monitors[connection] = mon
         return mon
 
 
