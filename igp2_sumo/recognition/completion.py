@@ -104,9 +104,9 @@ def complete_maneuver(kind: ManeuverKind, state: AgentState, lane: Lane, context
 def completion(kind: ManeuverKind, state: AgentState, lane: Lane, context: DrivingContext) -> Completion | None:
     """`complete_maneuver` with the lane afterwards and the allowed first macro actions.
 
-    lane-follow: nothing to complete (inside a junction: drive out of it). lane-change-left/right: finish the change into the
-    neighbour lane (align when already in it). turn-left/right (inside a junction): follow
-    the internal lanes out. give-way: nothing to complete before a junction, but the first
+    lane-follow: nothing to complete (inside a junction: drive out of it).
+    lane-change-left/right: finish the change into the neighbour lane (align when already in
+    it). turn-left/right (inside a junction): follow the internal lanes out. give-way: nothing to complete before a junction, but the first
     macro action must be an Exit; inside a junction, wait for the conflict zone to clear,
     then drive out. stop: stand still where it is for the stop duration."""
     p = context.params

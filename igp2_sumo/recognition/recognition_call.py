@@ -97,7 +97,9 @@ class RecognitionCall:
                                self.params.astar(plans=1), self.params.gap_goal_radius, self.clock)
             per_agent.clear()
             per_agent[key] = filled
-        return filled.concat(history.slice(filled.end_time + 1e-6, None)) if history.end_time > filled.end_time else filled
+        if history.end_time > filled.end_time:
+            return filled.concat(history.slice(filled.end_time + 1e-6, None))
+        return filled
 
     def set_goals(self, goals: list[Goal], priors: np.ndarray) -> None:
         """The goal set and p(goal); goals with no lane path from the vehicle's lane are infeasible."""
