@@ -63,6 +63,11 @@ class RecognitionCall:
         self.context = self.make_context(self.now, (agent.state, self.lane) if self.lane is not None else None)
         self.r_hat_time = 0.0             # [s] spent on uncached r_hat
         self.r_hat_cached = 0             # goals whose r_hat came from the cache
+        # set by the steps, in recognise's order
+        self.observed = self.first = None                                # observe()
+        self.goals = self.priors = self.reachable = self.carried = None  # set_goals()
+        self.optima = None                                               # optimal_rewards(): per goal
+        self.cache = self.rewarded = self.plans = None                   # maneuver_hypotheses()
 
     def make_context(self, t0: float, ahead_of) -> DrivingContext:
         """The DrivingContext from t0 [s] over the prediction horizon past now."""
