@@ -42,11 +42,11 @@ from igp2_sumo.recognition.goal_generation import (GoalGenerationParams, generat
                                                    goal_lane_ids)
 from igp2_sumo.recognition.lru import LRU
 from igp2_sumo.recognition.maneuver_detection import DetectionParams, ManeuverDetector, SimulatedManeuverDetector
-from igp2_sumo.recognition.occlusion import fill_gaps
+from igp2_sumo.recognition.occlusion import fill_gaps   # re-exported (defined here before the split)
 from igp2_sumo.recognition.piecewise_smoothing import PiecewiseSmoother
 from igp2_sumo.recognition.prediction import FrameMonitors, FramePredictions, SharedMonitorContext, others_for
 from igp2_sumo.recognition.recognition_call import RecognitionCall
-# The result types lived here before the split into modules; re-exported so that
+# The result types were defined here before the split into modules; re-exported so that
 # `from igp2_sumo.recognition.goal_recognition import RecognitionResult` (and the others) keeps working.
 from igp2_sumo.recognition.results import (GoalHypothesis, ManeuverHypothesis, PredictedTrajectory,
                                            RecognitionResult, RecognitionTimings)
