@@ -48,12 +48,12 @@ def child(config: str, out: Path, max_time: float | None) -> None:
             cpu0 = time.process_time()
             report = original(frame)
             cpu = time.process_time() - cpu0
-            rec = report.details.get("recognition") or {}
-            astar = sum(getattr(r.timings, "astar", 0.0) for r in rec.values() if getattr(r, "timings", None))
-            smooth = sum(getattr(r.timings, "smoothing", 0.0) for r in rec.values() if getattr(r, "timings", None))
+            rec = report.recognition
+            astar = sum(r.timings.astar for r in rec.values())
+            smooth = sum(r.timings.smoothing for r in rec.values())
             records.append({"time": frame.time, "vehicles": len(frame.others), "total": report.planning_time,
-                            "cpu": cpu, "recognition": report.details.get("recognition_time", 0.0),
-                            "search": report.details.get("search_time", 0.0), "astar": astar, "smoothing": smooth})
+                            "cpu": cpu, "recognition": report.recognition_time,
+                            "search": report.search_time, "astar": astar, "smoothing": smooth})
             return report
 
         agent.replan = replan

@@ -148,9 +148,9 @@ def test_s1_igp2_agent_changes_lane_when_recognition_says_v1_exits(maps):
     agent = PlanningAgent("igp2", m, S1_GOAL, seed=1, recogniser=FakeRecogniser({"V1": recognition}))
     frame = Frame(0.0, ego, "E_west_0", {"V1": observed("V1", [v1], "E_west_0")})
     report = agent.replan(frame)
-    assert report.chosen_macro_action == "ChangeLeft", report.details["root"]
-    sampled = set().union(*(row["sampled_goals"] for row in report.details["root"]))
-    assert sampled == {"V1:E_south", "V1:E_east"}
+    assert report.chosen_macro_action == "ChangeLeft", report.searched
+    sampled = set().union(*(action.sampled_goals for action in report.searched))
+    assert sampled == {("V1", "E_south"), ("V1", "E_east")}
     command = agent.step(Frame(0.0, ego, "E_west_0", frame.others), DT)
     assert command.macro_action == "ChangeLeft"
 
@@ -315,8 +315,8 @@ def test_same_frame_and_seed_give_the_same_igp2_plan(maps):
     frame = Frame(0.0, on_lane(m, "S_in_0", 10.0, 5.0), "S_in_0", {"V1": observed("V1", [v1], "W_in_0")})
     reports = [PlanningAgent("igp2", m, S2_GOAL, seed=5, recogniser=FakeRecogniser({"V1": s2_recognition(m)}))
                .replan(frame) for _ in range(2)]
-    assert reports[0].details["root"] == reports[1].details["root"]
-    assert reports[0].details["plan"] == reports[1].details["plan"]
+    assert reports[0].searched == reports[1].searched
+    assert reports[0].plan == reports[1].plan
 
 
 # -- the baselines through the ego agent -----------------------------------------------------
@@ -470,13 +470,13 @@ def test_igp2_map_uses_only_the_most_probable_hypothesis(maps):
         assert recogniser.calls == 1
         assert agent.last_prediction.give_way_policy == PREDICTED
         goals = set()
-        for row in report.details["root"]:
-            goals |= set(row["sampled_goals"])
+        for action in report.searched:
+            goals |= set(action.sampled_goals)
         sampled[name] = goals
         beliefs = {b.name: b.probability for b in report.goal_beliefs["V1"]}
         assert beliefs == pytest.approx({"N_out": 0.7, "E_out": 0.3})
-    assert sampled["igp2-map"] == {"V1:N_out"}
-    assert sampled["igp2"] == {"V1:N_out", "V1:E_out"}
+    assert sampled["igp2-map"] == {("V1", "N_out")}
+    assert sampled["igp2"] == {("V1", "N_out"), ("V1", "E_out")}
 
 
 class InfeasibleRecognition(FakeRecognition):

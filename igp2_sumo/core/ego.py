@@ -8,10 +8,11 @@ ego is at the end of the step plus what it is doing, for SUMO and for the run's 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Mapping, Protocol
 
 from igp2_sumo.core.observation import Frame
 from igp2_sumo.core.state import AgentState
+from igp2_sumo.core.trajectory import Trajectory
 
 
 @dataclass(frozen=True)
@@ -27,14 +28,40 @@ class GoalBelief:
 
 
 @dataclass(frozen=True)
-class PlanningReport:
-    """What one planning step concluded: goal beliefs per observed vehicle and the ego's choice."""
+class SearchedAction:
+    """One macro action at the root of the ego's search: its value, visits and how its
+    simulations ended (the four outcome counts add up to `visits`)."""
 
-    time: float
-    goal_beliefs: dict = field(default_factory=dict)    # agent id -> tuple[GoalBelief, ...]
+    name: str
+    q: float
+    visits: int
+    goals_reached: int = 0
+    collisions: int = 0
+    depth_limits: int = 0
+    stuck: int = 0                   # simulations that ended with no applicable macro action
+    colliding_with: Mapping[str, int] = field(default_factory=dict)   # vehicle id -> collisions below it
+    sampled_goals: Mapping[tuple[str, str], int] = field(default_factory=dict)  # (vehicle, goal) -> simulations
+
+
+@dataclass(frozen=True)
+class PlanningReport:
+    """What one planning step concluded: goal beliefs per observed vehicle, the ego's choice,
+    its plan and predicted motion, and the search statistics behind it."""
+
+    time: float                                                      # [s]
+    goal_beliefs: Mapping[str, tuple[GoalBelief, ...]] = field(default_factory=dict)   # agent id -> beliefs
     chosen_macro_action: str = ""
-    planning_time: float = 0.0                          # [s] wall time
-    details: dict = field(default_factory=dict)         # anything else an explanation needs
+    planning_time: float = 0.0                                       # [s] wall time
+    plan: tuple[str, ...] = ()                                       # macro actions, the chosen one first
+    ego_trajectory: Trajectory | None = None                         # the ego's motion along the plan
+    searched: tuple[SearchedAction, ...] = ()                        # root macro actions of the search
+    recognition_time: float = 0.0                                    # [s] wall time of the predictions
+    search_time: float = 0.0                                         # [s] wall time of the search
+
+    @property
+    def simulations(self) -> int:
+        """Simulations of the search (the root actions' visits)."""
+        return sum(a.visits for a in self.searched)
 
 
 @dataclass(frozen=True)

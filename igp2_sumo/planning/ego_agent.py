@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from igp2_sumo.core.ego import EgoCommand, GoalBelief, PlanningReport
+from igp2_sumo.core.ego import EgoCommand, GoalBelief
 from igp2_sumo.core.goals import Goal
 from igp2_sumo.core.observation import Frame
 from igp2_sumo.core.predicted import PredictedAgents
@@ -23,13 +23,15 @@ from igp2_sumo.core.reward import RewardWeights
 from igp2_sumo.core.state import AgentState
 from igp2_sumo.core.vehicle_model import bicycle_step
 from igp2_sumo.map.road_map import RoadMap
-from igp2_sumo.planlibrary.closed_loop import ControlParams, MacroActionExecutor
+from igp2_sumo.core.trajectory import Trajectory
+from igp2_sumo.planlibrary.closed_loop import ControlParams, MacroActionExecutor, simulate_macro
 from igp2_sumo.planlibrary.constant_velocity import constant_velocity_prediction
 from igp2_sumo.planlibrary.macro_actions import MacroAction, MacroKind, applicable_macro_actions
 from igp2_sumo.planlibrary.maneuvers import DrivingContext, ManeuverNotApplicable, ManeuverParams
 from igp2_sumo.planning.mcts import MCTS, MCTSParams, SearchResult
 from igp2_sumo.recognition.goal_recognition import RecognitionParams
 from igp2_sumo.planning.predictors import PLANNERS, Prediction, constant_velocity, from_goal_recognition
+from igp2_sumo.planning.report import RecognisingReport, searched_actions
 from igp2_sumo.planlibrary.give_way import CONSERVATIVE
 
 
@@ -131,7 +133,7 @@ class PlanningAgent:
             kept.append(agent_id)
         return kept
 
-    def replan(self, frame: Frame) -> PlanningReport:
+    def replan(self, frame: Frame) -> RecognisingReport:
         started = wallclock.perf_counter()
         self.signals = dict(frame.signals)
         prediction = self.predict(frame)
@@ -148,13 +150,30 @@ class PlanningAgent:
         self.last_plan_time = frame.time
         self._start_execution(frame, prediction, lane, resume)
         elapsed = wallclock.perf_counter() - started
-        return PlanningReport(time=frame.time, goal_beliefs=self._beliefs(prediction),
-                              chosen_macro_action=result.action.name if result.action else "",
-                              planning_time=elapsed,
-                              details={"root": result.root_summary(), "plan": [a.name for a in result.plan],
-                                       "recognition_time": recognition_time,
-                                       "search_time": elapsed - recognition_time,
-                                       "recognition": prediction.recognition})
+        return RecognisingReport(time=frame.time, goal_beliefs=self._beliefs(prediction),
+                                 chosen_macro_action=result.action.name if result.action else "",
+                                 planning_time=elapsed, plan=tuple(a.name for a in result.plan),
+                                 ego_trajectory=self._planned_trajectory(frame.ego),
+                                 searched=searched_actions(result), recognition_time=recognition_time,
+                                 search_time=elapsed - recognition_time, recognition=dict(prediction.recognition))
+
+    def _planned_trajectory(self, state: AgentState, max_duration: float = 20.0) -> Trajectory | None:
+        """The ego's motion [m, s] along the macro action being executed and the rest of the plan,
+        simulated in closed loop with the predictions the executor uses (None: nothing to execute)."""
+        if self.executor is None:
+            return None
+        trajectory = None
+        for action in (self.executor.macro, *self.plan):
+            try:
+                segment = simulate_macro(action, state, self._execution_context, self.params.mcts.dt, goal=self.goal,
+                                         max_duration=max_duration, params=self.params.control)
+            except ManeuverNotApplicable:
+                break
+            trajectory = segment.trajectory if trajectory is None else trajectory.concat(segment.trajectory)
+            state = segment.trajectory.final_state
+            if segment.reached_goal or not segment.terminated:
+                break
+        return trajectory
 
     def _current_lane(self, frame: Frame):
         """The lane the ego is on: the one of the macro action being executed that contains it

@@ -21,6 +21,9 @@ from pathlib import Path
 
 import numpy as np
 
+from igp2_sumo.core.ego import PlanningReport
+from igp2_sumo.planning.report import RecognisingReport
+
 log = logging.getLogger(__name__)
 
 VIEW = "View #0"
@@ -194,17 +197,17 @@ def _add_goal_markers(scene: Scene, entries, colours: GoalColours) -> None:
         scene.markers.append(Marker(key, place["x"], place["y"], 1.8, colours(place["name"]), label))
 
 
-def scene_from_report(report, colours: GoalColours, ego_plan: list | None = None) -> Scene:
+def scene_from_report(report: PlanningReport, colours: GoalColours) -> Scene:
     """The overlays of one planning step from its PlanningReport (live run)."""
     scene = Scene()
     entries = []
-    recognition = dict((report.details or {}).get("recognition") or {})
-    for vid, beliefs in (report.goal_beliefs or {}).items():
+    recognition = report.recognition if isinstance(report, RecognisingReport) else {}
+    for vid, beliefs in report.goal_beliefs.items():
         for b in beliefs:
             entries.append((str(vid), b.name, float(b.x), float(b.y), float(b.probability)))
     _add_goal_markers(scene, entries, colours)
     for vid, result in recognition.items():
-        if not getattr(result, "feasible", False):
+        if not result.feasible:
             continue
         for gi, goal in enumerate(result.goals):
             for rank, (w, prediction) in enumerate(result.top_predictions(gi)):
@@ -212,7 +215,9 @@ def scene_from_report(report, colours: GoalColours, ego_plan: list | None = None
                 pts = _polyline(traj.x, traj.y, traj.t)
                 if len(pts) >= 2:
                     scene.lines.append(Line(f"{vid}.{goal.name}.{rank}", pts, colours(goal.name), line_width(w)))
-    if ego_plan and len(ego_plan) >= 2:
+    path = report.ego_trajectory
+    ego_plan = _polyline(path.x, path.y, path.t) if path is not None else []
+    if len(ego_plan) >= 2:
         scene.lines.append(Line("ego.plan", ego_plan, EGO_COLOUR, 0.6))
     return scene
 
@@ -308,44 +313,6 @@ def view_boundary(road_map, centre=None, aspect: float = MAX_VIEW[0] / MAX_VIEW[
     return cx - h * aspect, cy - h, cx + h * aspect, cy + h
 
 
-def planned_path(agent, frame, dt: float = 0.1, max_duration: float = 20.0) -> list:
-    """The ego's chosen plan as points [m]: its macro actions simulated in closed loop from the ego's
-    state with the predictions the executor uses; the committed lanes' centre lines if that fails."""
-    executor = getattr(agent, "executor", None)
-    if executor is None:
-        return []
-    actions = [executor.macro, *list(getattr(agent, "plan", ()) or ())]
-    context = getattr(agent, "_execution_context", None) or getattr(executor, "context", None)
-    goal = getattr(agent, "goal", None)
-    try:
-        from igp2_sumo.planlibrary.closed_loop import simulate_macro
-
-        control = agent.params.control
-        state = frame.ego
-        xs, ys, ts = [state.x], [state.y], [state.time]
-        for action in actions:
-            segment = simulate_macro(action, state, context, dt, goal=goal, max_duration=max_duration,
-                                     params=control)
-            traj = segment.trajectory
-            xs += list(traj.x[1:])
-            ys += list(traj.y[1:])
-            ts += list(traj.t[1:])
-            state = traj.final_state
-            if segment.reached_goal or not segment.terminated:
-                break
-        return _polyline(xs, ys, ts)
-    except Exception as exc:  # any failure of the simulation: fall back to the lanes
-        log.debug("ego plan simulation failed (%s); drawing the committed lanes", exc)
-    points = []
-    for action in actions:
-        for lane in action.committed_lanes():
-            points += [tuple(map(float, p)) for p in lane.midline]
-    if points:
-        d = [math.hypot(p[0] - frame.ego.x, p[1] - frame.ego.y) for p in points]
-        points = [(frame.ego.x, frame.ego.y)] + points[int(np.argmin(d)) + 1:]
-    return [(round(x, 2), round(y, 2)) for x, y in points]
-
-
 # -- the run hook ------------------------------------------------------------------------------
 class GuiOverlays:
     """Run hook for `run --gui`: overlays each planning step, optional screenshots, real-time pacing."""
@@ -386,8 +353,7 @@ class GuiOverlays:
     def on_plan(self, now: float, frame, report) -> None:
         if self.sim is None:
             return
-        path = planned_path(self.agent, frame)
-        self.drawer.draw(scene_from_report(report, self.colours, path))
+        self.drawer.draw(scene_from_report(report, self.colours))
         self._set_view(frame.ego.position)
         if self.screenshots is not None:
             target = self.screenshots / f"plan_{len(self.written):03d}_t{now:05.1f}s.png"
@@ -409,4 +375,4 @@ class GuiOverlays:
 
 __all__ = ["EGO_COLOUR", "GOAL_COLOURS", "GoalColours", "GuiOverlays", "Line", "Marker", "OverlayDrawer",
            "ROAD_COLOUR", "SCREENSHOT_SIZE", "Scene", "ego_goal_marker", "gui_settings_xml", "line_width",
-           "planned_path", "scene_from_record", "scene_from_report", "view_boundary", "write_gui_settings"]
+           "scene_from_record", "scene_from_report", "view_boundary", "write_gui_settings"]
