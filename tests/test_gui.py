@@ -18,12 +18,15 @@ import time
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
-from igp2_sumo.sumo.gui_overlays import EGO_COLOUR, GOAL_COLOURS, ROAD_COLOUR
+from igp2_sumo.map.road_map import RoadMap
+from igp2_sumo.sumo.gui_overlays import EGO_COLOUR, GOAL_COLOUR, ROAD_COLOUR, VEHICLE_COLOURS, view_boundary
 
 REPO = Path(__file__).resolve().parents[1]
 CLI = [sys.executable, "-m", "igp2_sumo.cli"]
+VEHICLE_YELLOW = (255, 255, 0)      # sumo-gui's default vehicle colour (the scenarios' cars)
 
 
 def _install_xvfb() -> str | None:
@@ -94,8 +97,54 @@ def assert_scenario_picture(path: Path) -> None:
     assert image.shape[0] >= 300 and image.shape[1] >= 300
     assert share(image, ROAD_COLOUR) > 0.03, f"{path.name}: no road in the picture"
     assert share(image, EGO_COLOUR) * image.size / 3 > 30, f"{path.name}: the ego's goal/plan is not drawn"
-    drawn = [c for c in GOAL_COLOURS if share(image, c) * image.size / 3 > 30]
-    assert len(drawn) >= 1, f"{path.name}: no goal markers or predicted trajectories"
+    assert share(image, GOAL_COLOUR) * image.size / 3 > 30, f"{path.name}: no goal markers"
+    drawn = [c for c in VEHICLE_COLOURS if share(image, c) * image.size / 3 > 30]
+    assert len(drawn) >= 1, f"{path.name}: no predicted trajectories"
+
+
+def pixel_of(image: np.ndarray, run: Path):
+    """World [m] -> (column, row) of a screenshot of a small net shown whole (sumo-gui fits the
+    view's boundary into the picture, keeping the aspect)."""
+    info = json.loads((run / "run_info.json").read_text())
+    x0, y0, x1, y1 = view_boundary(RoadMap.from_sumo(info["net_file"]))
+    h, w = image.shape[:2]
+    scale = max((x1 - x0) / w, (y1 - y0) / h)
+
+    def to_pixel(x: float, y: float) -> tuple[int, int]:
+        return int(round(w / 2 + (x - 0.5 * (x0 + x1)) / scale)), int(round(h / 2 - (y - 0.5 * (y0 + y1)) / scale))
+
+    return to_pixel
+
+
+def drawn_along(image: np.ndarray, points, colour, to_pixel, skip=()) -> float:
+    """Fraction of the points (not within 8 m of a point in `skip`) whose pixel has `colour`."""
+    kept = [p for p in points if all(np.hypot(p[0] - q[0], p[1] - q[1]) > 8.0 for q in skip)]
+    hits = 0
+    for x, y in kept:
+        col, row = to_pixel(x, y)
+        patch = image[max(row - 1, 0):row + 2, max(col - 1, 0):col + 2].reshape(-1, 3)
+        hits += bool(np.any(np.all(np.abs(patch - np.asarray(colour)) <= 12, axis=-1)))
+    return hits / max(len(kept), 1)
+
+
+def assert_frame_annotations(png: Path, step: dict, to_pixel) -> None:
+    """The frame names the time and the ego's decision (caption, top left), has a legend swatch
+    per vehicle colour drawn, and no vehicle is covered by its name label."""
+    image = pixels(png)
+    caption = image[:40, :140]
+    assert np.mean(caption.sum(axis=-1) < 240) > 0.01, f"{png.name}: no caption (time, ego decision)"
+    legend = image[40:150, :30]
+    assert share(legend, EGO_COLOUR) * legend.size / 3 > 15, f"{png.name}: no legend"
+    for vid, vehicle in step["vehicles"].items():
+        if vehicle.get("x") is None:
+            continue
+        # Within 3.5 m of its centre, at least 30% of a 5 m x 1.8 m car shows SUMO's yellow (a name
+        # label over it left 0-17%, beside it 40-69%).
+        col, row = to_pixel(vehicle["x"], vehicle["y"])
+        k = abs(to_pixel(vehicle["x"] + 3.5, vehicle["y"])[0] - col)
+        patch = image[row - k:row + k + 1, col - k:col + k + 1].reshape(-1, 3)
+        seen = np.all(np.abs(patch - np.asarray(VEHICLE_YELLOW)) <= 40, axis=-1).sum() * (3.5 / k) ** 2 / (5 * 1.8)
+        assert seen > 0.3, f"{png.name}: {vid} is covered by a label ({seen:.2f} of it visible)"
 
 
 @pytest.fixture(scope="module")
@@ -116,11 +165,26 @@ def test_run_gui_screenshots_show_the_network_and_the_overlays(s3_gui):
     assert len(pngs) == len(steps) >= 5
     for png, step in zip(pngs, steps):
         assert f"t{step['time']:05.1f}s" in png.name
-    for png in pngs[:6]:
+    to_pixel = pixel_of(pixels(pngs[0]), out)
+    for png, step in list(zip(pngs, steps))[:6]:
         assert_scenario_picture(png)
-    # V1 has four goals early on: more than one goal colour is drawn.
+        assert_frame_annotations(png, step, to_pixel)
+    # The caption changes with the time.
+    assert not np.array_equal(pixels(pngs[0])[:20, :100], pixels(pngs[1])[:20, :100])
+    # V1 has four goals early on, all its predictions in one colour (one per vehicle, not per goal).
     first = pixels(pngs[0])
-    assert sum(share(first, c) * first.size / 3 > 30 for c in GOAL_COLOURS) >= 3
+    drawn = [c for c in VEHICLE_COLOURS if share(first, c) * first.size / 3 > 30]
+    predicted = [vid for vid, v in steps[0]["vehicles"].items() if any(g.get("trajectories") for g in v["goals"])]
+    assert len([g for g in steps[0]["vehicles"]["V1"]["goals"] if g.get("trajectories")]) >= 3
+    assert drawn == list(VEHICLE_COLOURS[:len(predicted)])
+    # The ego's planned path (recorded in the explanations) is drawn in blue.
+    goal = json.loads((out / "run_info.json").read_text())["goal"]
+    for png, step in list(zip(pngs, steps))[:4]:
+        ego = pd.read_csv(out / "steps.csv").set_index("time")
+        at = ego.index[np.argmin(np.abs(ego.index - step["time"]))]
+        skip = [(ego.loc[at, "x"], ego.loc[at, "y"]), (goal["x"], goal["y"])]
+        assert len(step["ego"]["path"]) >= 5
+        assert drawn_along(pixels(png), step["ego"]["path"], EGO_COLOUR, to_pixel, skip) > 0.6, png.name
     summary = json.loads((out / "summary.json").read_text())
     assert any(a.endswith("gui-settings.xml") for a in summary["sumo_command"])
 
@@ -171,7 +235,17 @@ def test_gui_replays_a_run_folder(display, s3_gui, tmp_path):
     image = pixels(pngs[0])
     assert share(image, ROAD_COLOUR) > 0.03
     assert share(image, EGO_COLOUR) * image.size / 3 > 30          # the ego's goal (and the ego itself)
-    assert sum(share(image, c) * image.size / 3 > 30 for c in GOAL_COLOURS) >= 3
+    assert share(image, VEHICLE_COLOURS[0]) * image.size / 3 > 30   # V1's predictions
+    records = [json.loads(line) for line in steps]
+    to_pixel = pixel_of(image, out)
+    goal = json.loads((out / "run_info.json").read_text())["goal"]
+    ego = pd.read_csv(out / "steps.csv").set_index("time")
+    for png, step in list(zip(pngs, records))[:4]:
+        assert_frame_annotations(png, step, to_pixel)
+        at = ego.index[np.argmin(np.abs(ego.index - step["time"]))]
+        skip = [(ego.loc[at, "x"], ego.loc[at, "y"]), (goal["x"], goal["y"])]
+        assert drawn_along(pixels(png), step["ego"]["path"], EGO_COLOUR, to_pixel, skip) > 0.6, \
+            f"{png.name}: the replay does not draw the ego's plan"
     # Without screenshots the replay runs to the end and closes (no delay).
     plain = cli(display, "gui", str(out), "--delay", "0", "--quit-on-end", timeout=120)
     assert plain.returncode == 0, plain.stderr

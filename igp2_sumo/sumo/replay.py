@@ -5,13 +5,15 @@ vehicle of the fcd is added once and placed each step with `moveToXY(keepRoute=2
 recorded front-bumper position and angle, and removed when the fcd no longer lists it. This
 shows exactly what happened, the ego included (it was driven by the planner with moveToXY;
 re-simulating routes built from the fcd would let SUMO's car following drive it instead).
-At each planning step recorded in explanations.jsonl the goal probabilities and predicted
-trajectories are drawn as in a live `run --gui`; `screenshots` saves a PNG per planning step.
+At each planning step recorded in explanations.jsonl the goal probabilities, predicted
+trajectories, the ego's planned path and its decision are drawn as in a live `run --gui`, and
+the vehicles' names are kept beside them every step; `screenshots` saves a PNG per planning step.
 """
 
 from __future__ import annotations
 
 import json
+import math
 import os
 import signal
 import subprocess
@@ -231,8 +233,9 @@ def replay_run(run_dir, delay: float | None = None, screenshots=None, quit_on_en
         traci.route.add("igp2.replay", [edge])
         types = _vehicle_types(files["routes"])
         made_types: set[str] = set()
-        drawer = overlays.OverlayDrawer(traci, errors)
-        colours = overlays.GoalColours()
+        drawer = overlays.OverlayDrawer(traci, errors, overlays.VIEW,
+                                        (width - overlays.CHROME[0], height - overlays.CHROME[1]))
+        colours = overlays.VehicleColours()
         goal = files["goal"]
         if goal:
             drawer.static_marker(overlays.Marker("ego_goal", float(goal["x"]), float(goal["y"]),
@@ -258,6 +261,8 @@ def replay_run(run_dir, delay: float | None = None, screenshots=None, quit_on_en
                 traci.vehicle.moveToXY(vid, "", -1, x, y, angle, keepRoute=2)
                 traci.vehicle.setSpeed(vid, speed)
             present = set(vehicles)
+            drawer.place_labels({vid: _centre(x, y, angle, types.get(vtype, {})) for vid, (x, y, angle, _, vtype)
+                                 in vehicles.items()})
             record = records.get(round(time_s, 3))
             if record is not None:
                 drawer.draw(overlays.scene_from_record(record, colours))
@@ -278,6 +283,14 @@ def replay_run(run_dir, delay: float | None = None, screenshots=None, quit_on_en
         except Exception:
             pass
     return 0
+
+
+def _centre(x: float, y: float, angle: float, spec: dict) -> tuple:
+    """(x, y, heading [rad], length, width) [m] of a vehicle's centre from its fcd front bumper and
+    SUMO angle [deg]; sizes from its vType (SUMO's defaults when missing)."""
+    length, width = float(spec.get("length") or 5.0), float(spec.get("width") or 1.8)
+    heading = math.radians(90.0 - angle)
+    return x - 0.5 * length * math.cos(heading), y - 0.5 * length * math.sin(heading), heading, length, width
 
 
 def _replay_delay(delay: float | None, screenshots: bool) -> float:
