@@ -208,20 +208,29 @@ def _polyline(xs, ys, ts=None, spacing: float = 0.5, max_points: int = 150) -> l
     return out
 
 
+GOAL_MERGE_DISTANCE = 8.0   # [m] goals of one name closer than this share a disc and a label
+
+
 def _goal_key(name: str, x: float, y: float) -> str:
     return f"{name}@{round(x, 1)},{round(y, 1)}"
 
 
 def _add_goal_markers(scene: Scene, entries) -> None:
-    """entries: (vehicle, goal name, x, y, probability); one disc per goal place, labelled by vehicle."""
-    places: dict[str, dict] = {}
+    """entries: (vehicle, goal name, x, y, probability); one disc per goal place (goals of one name
+    within GOAL_MERGE_DISTANCE of each other, as different vehicles' goals on one road are),
+    labelled by vehicle."""
+    places: list[dict] = []
     for vid, name, x, y, p in entries:
-        key = _goal_key(name, x, y)
-        place = places.setdefault(key, {"name": name, "x": x, "y": y, "items": []})
+        place = next((q for q in places if q["name"] == name
+                      and math.hypot(q["x"] - x, q["y"] - y) < GOAL_MERGE_DISTANCE), None)
+        if place is None:
+            place = {"name": name, "x": x, "y": y, "items": []}
+            places.append(place)
         place["items"].append((vid, p))
-    for key, place in places.items():
+    for place in places:
         items = sorted(place["items"], key=lambda item: -item[1])
         label = f"{place['name']}: " + ", ".join(f"{vid} {p:.2f}" for vid, p in items)
+        key = _goal_key(place["name"], place["x"], place["y"])
         scene.markers.append(Marker(key, place["x"], place["y"], 1.8, GOAL_COLOUR, label))
 
 
