@@ -107,16 +107,15 @@ def alternative_text(alt: dict, mine: dict | None) -> str:
 
 
 def ego_summary(ego: dict) -> str:
-    """One sentence: the ego's choice and how its simulations ended."""
+    """One sentence: the ego's choice and how many of its simulations reached the goal."""
     chosen = ego.get("chosen")
     if not chosen:
         return "Ego: no macro action applicable; it brakes."
     if not ego.get("visits"):
         return f"Ego chose {chosen}."
     runners = [a for a in ego.get("alternatives") or [] if a.get("visits")]
-    against = f" over {join_words([a['action'] for a in runners])}" if runners else " (the only option)"
-    return (f"Ego chose {chosen}{against}: {ego['goals_reached']} of its {ego['visits']} simulations reached "
-            f"the goal.")
+    against = f"over {join_words([a['action'] for a in runners])}" if runners else "the only option"
+    return f"Ego chose {chosen} ({against}; {ego['goals_reached']} of {ego['visits']} simulations reached the goal)."
 
 
 __all__ = ["OUTCOME_WORDS", "alternative_text", "ego_summary", "ego_text", "outcomes_text", "sampled_goals_text"]

@@ -81,16 +81,25 @@ class VehicleNarrator:
         return any(g.get("change") is not None and abs(g["change"]) >= self.params.probability_shift for g in goals)
 
     def summary(self, vid, result, goals, behaviours, lane, previous, record) -> str:
-        """One sentence for the step's summary: the belief and the latest behaviour behind it."""
+        """One short sentence for the step's summary: the belief, how the top goal's probability
+        moved, and the latest behaviour behind it."""
         if not result.feasible:
             return f"{vid}: {result.message or 'no feasible goal'}."
-        head = self.belief(vid, goals, lane, previous, others=False)
+        ranked = sorted([g for g in goals if g["feasible"] and g["posterior"] is not None] or goals,
+                        key=lambda g: -(g["posterior"] or 0.0))
+        top = ranked[0]["posterior"] or 0.0
+        close = [g for g in ranked if top - (g["posterior"] or 0.0) < self.params.likely_margin]
+        if len(close) == 1:
+            best = close[0]
+            moved = f"{number(best['previous_posterior'])} \u2192 " if best.get("previous_posterior") is not None else ""
+            head = f"{vid} will most likely {self._phrase(best, lane)} (p {moved}{number(best['posterior'])})"
+        else:
+            names = join_words([g["goal"] for g in close])
+            head = f"{vid}: {names} about equally likely (p = {', '.join(number(g['posterior']) for g in close)})"
         recent = [b for b in behaviours if previous is None or b.end >= previous[0] - 1e-6]
         if previous is None:
-            return head + " (first seen)."
-        if recent:
-            return f"{head}, after it {recent[-1].text}."
-        return f"{head}, re-scored from its continuing motion."
+            return head + ", first seen."
+        return f"{head}, after it {recent[-1].text}." if recent else head + "."
 
     def _baseline(self, history, start: float):
         """The last stored step before `start` [s], else the first stored one, else None (the prior)."""
