@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from igp2_sumo.core.ego import PlanningReport
+from igp2_sumo.core.goals import BoxGoal, Goal, PointGoal, StoppingGoal
 from igp2_sumo.planning.report import RecognisingReport
 
 log = logging.getLogger(__name__)
@@ -424,9 +425,15 @@ def label_position(x: float, y: float, heading: float, length: float, width: flo
     return x + side, y - 0.5 * text_h
 
 
-def ego_goal_marker(goal, label: str = "ego goal") -> Marker:
-    radius = float(getattr(goal, "radius", 0.0) or 0.0) or 0.5 * float(getattr(goal, "width", 3.5))
-    name = getattr(goal, "name", "") or ""
+def ego_goal_marker(goal: Goal, label: str = "ego goal") -> Marker:
+    """The ego's goal as a blue disc of the goal's size (at least 1.5 m), labelled with its name."""
+    if isinstance(goal, (PointGoal, StoppingGoal)):
+        radius = float(goal.radius)
+    elif isinstance(goal, BoxGoal):
+        radius = 0.5 * float(goal.width)
+    else:
+        radius = 0.0
+    name = goal.name or ""
     named = name and not name.startswith("goal (")
     return Marker("ego_goal", float(goal.point[0]), float(goal.point[1]), max(radius, 1.5), EGO_COLOUR,
                   f"{label} ({name})" if named else label)
@@ -458,8 +465,7 @@ class GuiOverlays:
         self._sizes: dict[str, tuple[float, float]] = {}
 
     def on_start(self, context) -> None:
-        options = getattr(context.session, "options", None)
-        if not getattr(options, "gui", False):
+        if not context.session.options.gui:
             log.warning("GUI overlays need a sumo-gui session (run --gui); they are off")
             return
         self.sim = context.sim
@@ -468,7 +474,7 @@ class GuiOverlays:
         self.ego_id = context.ego_id
         boundary = net_boundary(context.session.config.net_file)
         width, height = window_size(boundary) if boundary else (MAX_VIEW[0] + CHROME[0], MAX_VIEW[1] + CHROME[1])
-        self.drawer = OverlayDrawer(self.sim, getattr(context.session, "exceptions", ()), self.view,
+        self.drawer = OverlayDrawer(self.sim, context.session.exceptions, self.view,
                                     (width - CHROME[0], height - CHROME[1]))
         try:
             self.sim.vehicle.setColor(self.ego_id, EGO_COLOUR + (255,))

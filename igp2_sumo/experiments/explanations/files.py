@@ -6,9 +6,12 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from igp2_sumo.core.reward import RewardWeights
 from igp2_sumo.experiments.explanations.behaviours import BehaviourParams
 from igp2_sumo.experiments.explanations.explainer import Explainer
 from igp2_sumo.experiments.explanations.wording import number, signed
+from igp2_sumo.experiments.parameters import RunParameters
+from igp2_sumo.planning.ego_agent import PlannerParams
 
 JSONL_NAME = "explanations.jsonl"
 MD_NAME = "explanations.md"
@@ -104,12 +107,9 @@ class ExplanationWriter:
         self._started = False
 
     def on_start(self, context) -> None:
-        params = getattr(context.params, "planner", None)
-        recognition = getattr(params, "recognition", None) if params is not None else None
-        weights = getattr(recognition, "reward", None)
-        if weights is None:
-            from igp2_sumo.core.reward import RewardWeights
-            weights = RewardWeights()
+        planner = context.params.planner if isinstance(context.params, RunParameters) else None
+        # the reward weights the recogniser scored r_hat and r_bar with
+        weights = planner.recognition.reward if isinstance(planner, PlannerParams) else RewardWeights()
         self.explainer = Explainer(context.road_map, weights)
         self.title = f"# Explanations: {Path(context.config).name}, planner {context.planner}, seed {context.seed}"
         self._open()
