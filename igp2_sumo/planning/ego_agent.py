@@ -163,10 +163,12 @@ class PlanningAgent:
         if self.executor is None:
             return None
         trajectory = None
+        resume = self._resumable()       # a lane change under way carries on, as in the search
         for action in (self.executor.macro, *self.plan):
             try:
                 segment = simulate_macro(action, state, self._execution_context, self.params.mcts.dt, goal=self.goal,
-                                         max_duration=max_duration, params=self.params.control)
+                                         max_duration=max_duration, params=self.params.control,
+                                         resume=resume[1] if resume and trajectory is None else None)
             except ManeuverNotApplicable:
                 break
             trajectory = segment.trajectory if trajectory is None else trajectory.concat(segment.trajectory)
