@@ -18,7 +18,8 @@ from hypothesis import strategies as st
 
 from igp2_sumo.core import AgentState, Trajectory
 from igp2_sumo.core.reward import RewardWeights, reward
-from igp2_sumo.planning.collision import box_corners, boxes_overlap, first_collision
+from igp2_sumo.map.geometry import box_corners, boxes_overlap
+from igp2_sumo.planning.collision import first_collision
 
 L, W = 4.5, 1.8      # car length and width [m]
 

@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from igp2_sumo.map.geometry import wrap_angle_from_minus_pi
+
 
 @dataclass(frozen=True)
 class SteeringParams:
@@ -36,7 +38,7 @@ def steering_command(x: float, y: float, heading: float, target_x: float, target
                      params: SteeringParams = SteeringParams()) -> float:
     """Steering angle [rad] towards a look-ahead target point [m]."""
     desired = math.atan2(target_y - y, target_x - x)
-    error = (desired - heading + math.pi) % (2.0 * math.pi) - math.pi
+    error = wrap_angle_from_minus_pi(desired - heading)
     return params.gain * error
 
 

@@ -23,7 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from igp2_sumo.core.trajectory import Trajectory, _gradient_steps, _steps, _wrap
+from igp2_sumo.core.trajectory import Trajectory, _gradient_steps, _steps
+from igp2_sumo.map.geometry import wrap_angle
 
 ELEMENTS = ("time", "jerk_lon", "jerk_lat", "curvature", "safety")
 
@@ -116,7 +117,7 @@ def reward(trajectory: Trajectory, weights: RewardWeights = RewardWeights(),
         tq = np.clip(times, t[0], t[-1])
         ct = times
         cx, cy = np.interp(tq, t, trajectory.x), np.interp(tq, t, trajectory.y)
-        cheading = _wrap(np.interp(tq, t, np.unwrap(trajectory.heading)))
+        cheading = wrap_angle(np.interp(tq, t, np.unwrap(trajectory.heading)))
         cspeed, cacc = np.interp(tq, t, trajectory.speed), np.interp(tq, t, trajectory.acceleration)
     else:
         ct, cx, cy = t, trajectory.x, trajectory.y

@@ -12,10 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from igp2_sumo.core.state import DEFAULT_DIMS, AgentState, VehicleDims
-
-
-def _wrap(a):
-    return np.pi - np.mod(np.pi - np.asarray(a, dtype=float), 2.0 * np.pi)
+from igp2_sumo.map.geometry import wrap_angle
 
 
 def _gradient(values: np.ndarray, coords: np.ndarray) -> np.ndarray:
@@ -208,12 +205,12 @@ class Trajectory:
             return self.state(0).replace(time=float(time))
         t0, t1 = self.t[i], self.t[i + 1]
         w = 0.0 if t1 <= t0 else (tq - t0) / (t1 - t0)
-        dh = _wrap(self.heading[i + 1] - self.heading[i])
+        dh = wrap_angle(self.heading[i + 1] - self.heading[i])
         return AgentState(
             time=float(time),
             position=np.array([self.x[i] + w * (self.x[i + 1] - self.x[i]),
                                self.y[i] + w * (self.y[i + 1] - self.y[i])]),
-            heading=float(_wrap(self.heading[i] + w * dh)),
+            heading=float(wrap_angle(self.heading[i] + w * dh)),
             speed=float(self.speed[i] + w * (self.speed[i + 1] - self.speed[i])),
             acceleration=float(self.acceleration[i] + w * (self.acceleration[i + 1] - self.acceleration[i])),
             dims=self.dims,
@@ -234,7 +231,7 @@ class Trajectory:
             rep = lambda a: np.full(len(tq), a[0])  # noqa: E731
             return Trajectory(np.asarray(times, float), rep(self.x), rep(self.y), rep(self.heading),
                               rep(self.speed), rep(self.acceleration), self.dims)
-        heading = _wrap(np.interp(tq, self.t, np.unwrap(self.heading)))
+        heading = wrap_angle(np.interp(tq, self.t, np.unwrap(self.heading)))
         if tq.ndim != 1:
             return Trajectory(np.asarray(times, float), np.interp(tq, self.t, self.x), np.interp(tq, self.t, self.y),
                               heading, np.interp(tq, self.t, self.speed),

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from igp2_sumo.map.geometry import wrap_angle_from_minus_pi
+
 
 @dataclass(frozen=True)
 class BicycleParams:
@@ -47,5 +49,5 @@ def bicycle_step(x: float, y: float, heading: float, speed: float, acceleration:
     x += v * math.cos(direction) * dt
     y += v * math.sin(direction) * dt
     heading += v * 2.0 * sin_beta / wheelbase * dt
-    heading = (heading + math.pi) % (2.0 * math.pi) - math.pi
+    heading = wrap_angle_from_minus_pi(heading)
     return x, y, heading, new_speed, acc

@@ -20,10 +20,15 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial import cKDTree
 
+from igp2_sumo.map.geometry import wrap_angle
 from igp2_sumo.map.junction import Junction
 from igp2_sumo.map.lane import Connection, Lane, LaneLink, RightOfWay, TurnDirection
 from igp2_sumo.map.memo import DerivedValueMemo
 from igp2_sumo.map.polyline import Polyline, point_xy
+
+# wrap_angle lives in map.geometry; it stays importable from here for older callers
+__all__ = ["DRIVING_CLASS", "GRID_CELL", "GRID_REACH", "INDEX_SPACING", "MapLoadError", "RoadMap",
+           "Roundabout", "lane_score", "wrap_angle"]
 
 #: Spacing [m] of the lane sample points in the spatial index.
 INDEX_SPACING = 1.0
@@ -51,13 +56,6 @@ class Roundabout:
 
 def _first(item):
     return item[0]
-
-
-def wrap_angle(angle):
-    """Wrap an angle [rad] to (-pi, pi]."""
-    a = np.asarray(angle, dtype=float)
-    w = np.pi - np.mod(np.pi - a, 2.0 * np.pi)
-    return float(w) if w.ndim == 0 else w
 
 
 def _root_tag(path: Path) -> str:

@@ -33,6 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from igp2_sumo.map import Lane, RoadMap, TurnDirection
+from igp2_sumo.map.geometry import boxes_overlap
 
 __all__ = ["EgoRingParams", "EgoRingTraffic", "PI_TARGET", "SpawnRecord", "TRAFFIC_MODES",
            "traffic_settings_for_config"]
@@ -418,14 +419,16 @@ class EgoRingTraffic:
         path = self._path(lane)
         lane_length = self._sumo_length(lane)
         guarded = self._junction_lanes(lane) if lane_length - pos < p.junction_guard else {}
+        if obstacles and boxes_overlap(
+                centre[0], centre[1], h, length + 2.0 * p.clearance, self._vehicle_width + 2.0 * p.side_clearance,
+                [o.centre[0] for o in obstacles], [o.centre[1] for o in obstacles], [o.heading for o in obstacles],
+                [o.length for o in obstacles], [o.width for o in obstacles]).any():
+            return False
         for o in obstacles:
             # Close to the junction ahead: nobody else may be about to enter it (a vehicle
             # appearing there would make a committed foe brake hard).
             if o.lane_id in guarded and o.lane_id not in path[1] and (
                     guarded[o.lane_id] or o.lane_sumo_length - o.lane_pos < p.junction_guard):
-                return False
-            if not _boxes_apart(centre, h, length / 2 + p.clearance, self._vehicle_width / 2 + p.side_clearance,
-                                o.centre, o.heading, o.length / 2, o.width / 2):
                 return False
             gaps: list[tuple[bool, float]] = []     # (other is ahead, bumper-to-bumper gap [m])
             # A vehicle changing lanes occupies both lanes (SUMO's continuous lane change).
@@ -522,22 +525,6 @@ class EgoRingTraffic:
         ego = np.asarray(sim.vehicle.getPosition(ego_id), dtype=float)
         return sum(1 for vid in sim.vehicle.getIDList() if vid != ego_id
                    and float(np.hypot(*(np.asarray(sim.vehicle.getPosition(vid)) - ego))) <= self.params.spawn_radius)
-
-
-def _boxes_apart(c1, h1: float, half_l1: float, half_w1: float, c2, h2: float, half_l2: float,
-                 half_w2: float) -> bool:
-    """Whether two oriented rectangles (centre [m], heading [rad], half sizes [m]) are disjoint
-    (separating axis test)."""
-    d1 = (math.cos(h1), math.sin(h1))
-    d2 = (math.cos(h2), math.sin(h2))
-    axes = (d1, (-d1[1], d1[0]), d2, (-d2[1], d2[0]))
-    dx, dy = float(c2[0] - c1[0]), float(c2[1] - c1[1])
-    for ux, uy in axes:
-        r1 = half_l1 * abs(d1[0] * ux + d1[1] * uy) + half_w1 * abs(-d1[1] * ux + d1[0] * uy)
-        r2 = half_l2 * abs(d2[0] * ux + d2[1] * uy) + half_w2 * abs(-d2[1] * ux + d2[0] * uy)
-        if abs(dx * ux + dy * uy) > r1 + r2:
-            return True
-    return False
 
 
 def _is_turnaround(connection) -> bool:
