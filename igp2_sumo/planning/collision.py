@@ -1,65 +1,25 @@
-"""Collision checks between oriented boxes: a full separating-axis test, vectorised over
-time steps and vehicles.
+"""Collisions in planning: when the ego's simulated box first overlaps another vehicle's
+(`first_collision`), and which of those collisions are the ego's own (`ego_collision`).
 
-Two rectangles are disjoint exactly when their projections onto one of the four edge
-normals (two per box) do not overlap. A cheap bounding-circle test first discards pairs
-that are far apart; only the pairs left go through the separating-axis test.
+The oriented-box test itself (bounding circles, then the separating-axis test) is
+`map.geometry.boxes_overlap`.
 """
 
 from __future__ import annotations
 
+import heapq
+import math
+
 import numpy as np
+from scipy.spatial import cKDTree
 
+from igp2_sumo.core.controllers import IDMParams
+from igp2_sumo.core.trajectory import Trajectory
+from igp2_sumo.map.geometry import box_corners, boxes_overlap, separating_axis_overlap, wrap_angle_from_minus_pi
+from igp2_sumo.planlibrary.constant_velocity import lane_following_lanes
+from igp2_sumo.planlibrary.maneuvers import DrivingContext
 
-def box_corners(x, y, heading, length, width) -> np.ndarray:
-    """Corners (..., 4, 2) [m] of boxes centred at (x, y) with the given heading [rad]."""
-    x, y, heading, length, width = np.broadcast_arrays(*(np.asarray(a, dtype=float)
-                                                         for a in (x, y, heading, length, width)))
-    return _corners(x, y, heading, length, width)
-
-
-def _corners(x: np.ndarray, y: np.ndarray, heading: np.ndarray, length, width) -> np.ndarray:
-    """`box_corners` of arrays of one shape (length and width: that shape, or scalars)."""
-    c, s = np.cos(heading), np.sin(heading)
-    hl, hw = 0.5 * length, 0.5 * width
-    ax = np.stack([c * hl, s * hl], axis=-1)          # half length along heading
-    aw = np.stack([-s * hw, c * hw], axis=-1)         # half width across
-    centre = np.stack([x, y], axis=-1)
-    return np.stack([centre + ax + aw, centre + ax - aw, centre - ax - aw, centre - ax + aw], axis=-2)
-
-
-def _separating_axis_overlap(a_x, a_y, a_h, a_len, a_wid, b_x, b_y, b_h, b_len, b_wid) -> np.ndarray:
-    """Overlap (M,) of M box pairs by the separating-axis test: 1-d arrays of length M (sizes may
-    be scalars)."""
-    ca = _corners(a_x, a_y, a_h, a_len, a_wid)                                 # (M, 4, 2)
-    cb = _corners(b_x, b_y, b_h, b_len, b_wid)
-    cos_a, sin_a, cos_b, sin_b = np.cos(a_h), np.sin(a_h), np.cos(b_h), np.sin(b_h)
-    axes = np.stack([
-        np.stack([cos_a, sin_a], -1), np.stack([-sin_a, cos_a], -1),
-        np.stack([cos_b, sin_b], -1), np.stack([-sin_b, cos_b], -1),
-    ], axis=1)                                                                # (M, 4 axes, 2)
-    pa = np.einsum("mkd,mcd->mkc", axes, ca)                                   # (M, axes, corners)
-    pb = np.einsum("mkd,mcd->mkc", axes, cb)
-    separated = (pa.max(-1) < pb.min(-1)) | (pb.max(-1) < pa.min(-1))          # (M, axes)
-    return ~separated.any(-1)
-
-
-def boxes_overlap(a_x, a_y, a_h, a_len, a_wid, b_x, b_y, b_h, b_len, b_wid) -> np.ndarray:
-    """Elementwise overlap of box pairs (all arguments broadcast together); True = collision."""
-    arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in
-                                   (a_x, a_y, a_h, a_len, a_wid, b_x, b_y, b_h, b_len, b_wid)))
-    shape = arrays[0].shape
-    # work on 1-d views so that a single pair of scalars goes through the same code
-    a_x, a_y, a_h, a_len, a_wid, b_x, b_y, b_h, b_len, b_wid = (a.reshape(-1) for a in arrays)
-    result = np.zeros(a_x.shape, dtype=bool)
-    reach = 0.5 * (np.hypot(a_len, a_wid) + np.hypot(b_len, b_wid))
-    close = (a_x - b_x) ** 2 + (a_y - b_y) ** 2 <= reach ** 2
-    if not close.any():
-        return result.reshape(shape)
-    idx = np.nonzero(close)
-    result[idx] = _separating_axis_overlap(a_x[idx], a_y[idx], a_h[idx], a_len[idx], a_wid[idx],
-                                           b_x[idx], b_y[idx], b_h[idx], b_len[idx], b_wid[idx])
-    return result.reshape(shape)
+__all__ = ["box_corners", "boxes_overlap", "ego_collision", "first_collision"]
 
 
 def first_collision(ego_xy: np.ndarray, ego_heading: np.ndarray, ego_length: float, ego_width: float,
@@ -81,11 +41,162 @@ def first_collision(ego_xy: np.ndarray, ego_heading: np.ndarray, ego_length: flo
     if not len(step):
         return None
     ego_h = np.asarray(ego_heading, dtype=float)
-    hit = _separating_axis_overlap(ego_x[step], ego_y[step], ego_h[step], float(ego_length), float(ego_width),
-                                   others_xy[vehicle, step, 0], others_xy[vehicle, step, 1],
-                                   others_heading[vehicle, step], length[vehicle], width[vehicle])
+    hit = separating_axis_overlap(ego_x[step], ego_y[step], ego_h[step], float(ego_length), float(ego_width),
+                                  others_xy[vehicle, step, 0], others_xy[vehicle, step, 1],
+                                  others_heading[vehicle, step], length[vehicle], width[vehicle])
     if not hit.any():
         return None
     vehicle, step = vehicle[hit], step[hit]
     t = int(step.min())
     return t, int(vehicle[step == t].min())
+
+
+def ego_collision(traj: Trajectory, context: DrivingContext, dt: float, idm: IDMParams) -> str | None:
+    """The id of the first vehicle the ego collides with along `traj` (time step `dt` [s]) and is
+    to blame for, or None.
+
+    A vehicle that was following the ego in its lane when the segment began and runs into
+    it from behind is not counted: predictions do not react to the ego, but a follower
+    keeps its distance (SUMO's car-following does, so do people). Counting it would make
+    every action that slows down (yielding, stopping) look like a collision."""
+    others = context.others
+    if others is None or others.count == 0 or len(traj) < 2:
+        return None
+    k0 = others.index(traj.t[0])
+    k1 = k0 + len(traj)
+    xy, heading, _ = others.window(k0, k1)
+    keep = np.ones(others.count, dtype=bool)
+    while keep.any():
+        rows = np.nonzero(keep)[0]
+        hit = first_collision(traj.xy, traj.heading, traj.dims.length, traj.dims.width,
+                              xy[rows], heading[rows], others.length[rows], others.width[rows])
+        if hit is None:
+            return None
+        t, i = hit[0], int(rows[hit[1]])
+        if not (_rear_ended_by_follower(traj, t, xy[i], heading[i], context, dt, idm)
+                or _gives_way_to_ego(traj, t, xy[i], heading[i], context, dt)):
+            return others.ids[i]
+        keep[i] = False
+    return None
+
+def _gives_way_to_ego(traj: Trajectory, t: int, xy: np.ndarray, heading: np.ndarray,
+                      context: DrivingContext, dt: float) -> bool:
+    """Whether the other vehicle (positions xy (T, 2) and headings over the segment), hitting
+    the ego at step t inside a junction, has to give way to the ego there and would not have
+    entered the junction more than the give-way time gap before it: it waits in reality
+    (SUMO's foes yield to the ego when its route crosses the junction; our own give-way
+    waits for a priority vehicle that close), while a constant-velocity prediction drives on
+    regardless."""
+    road_map = context.road_map
+
+    def link_at(points, headings):
+        """The junction link a vehicle drives at the collision (the internal lane it is on then,
+        or soon after: where internal lanes overlap, the later one is less ambiguous) and the
+        first step it is on an internal lane of that junction."""
+        link = None
+        for k in range(t, min(len(points), t + 21), 2):
+            lane = road_map.best_lane_at(points[k], headings[k])
+            if lane is not None and lane.is_internal and lane.connection is not None:
+                link = lane.connection
+                if k > t:
+                    break
+        if link is None or link.junction is None:
+            return None, None
+        for k in range(0, t + 1, 3):
+            lane = road_map.best_lane_at(points[k], headings[k])
+            if lane is not None and lane.is_internal and lane.junction_id == link.junction.id:
+                return link, k
+        return link, t
+
+    near = road_map.lanes_at(traj.xy[t]) + road_map.lanes_at(xy[t])
+    if not any(lane.is_internal for lane in near):
+        return False                       # not a collision inside a junction
+    ego_link, k_ego = link_at(traj.xy, traj.heading)
+    other_link, k_other = link_at(xy, heading)
+    if ego_link is None or other_link is None:
+        return False
+    junction = ego_link.junction
+    if other_link.junction is not junction or other_link is ego_link:
+        return False
+    if not junction.must_yield(other_link, ego_link) or junction.must_yield(ego_link, other_link):
+        return False
+    gap = context.params.give_way.time_gap / dt
+    return k_other >= k_ego - gap
+
+def _rear_ended_by_follower(traj: Trajectory, t: int, xy: np.ndarray, heading: np.ndarray,
+                            context: DrivingContext, dt: float, idm: IDMParams) -> bool:
+    """Whether the other vehicle (positions xy (T, 2) and headings over the segment) hits the
+    ego from behind at step t as a follower that had room to keep its distance: it was behind
+    the ego in its lane when the segment began, or it came into the ego's tracks (where the
+    ego had driven before) far enough behind to brake comfortably for it, or it changed
+    lanes into the ego's tracks behind the ego while the ego kept to its own lanes (it cut in
+    behind; a prediction does not see the ego, but a driver only changes into a gap it can
+    keep, and SUMO's lane-change model waits for one). A car the ego cuts in front of
+    without that room is the ego's collision; so is one that comes across into the ego
+    (side by side, before it is behind the ego in its tracks)."""
+    def behind_aligned(k: int) -> bool:
+        h = traj.heading[k]
+        rel = xy[k] - traj.xy[k]
+        along = rel[0] * math.cos(h) + rel[1] * math.sin(h)
+        dh = abs(wrap_angle_from_minus_pi(heading[k] - h))
+        return along < 0.0 and dh < math.pi / 4
+
+    if not behind_aligned(t):
+        return False
+    road_map = context.road_map
+    ego_lane = road_map.best_lane_at(traj.xy[0], traj.heading[0])
+    other_lane = road_map.best_lane_at(xy[0], heading[0])
+    if ego_lane is not None and other_lane is not None:
+        if other_lane is ego_lane:
+            if float(ego_lane.local_coordinates(xy[0])[0]) < float(ego_lane.local_coordinates(traj.xy[0])[0]):
+                return True
+        else:
+            gap = float(np.hypot(*(traj.xy[0] - xy[0])))
+            if ego_lane in lane_following_lanes(other_lane, gap + ego_lane.length + other_lane.length):
+                return True
+    # Came in behind the ego during the segment: the first step its centre is on the ego's
+    # own earlier path, heading the same way, and the gap then against its closing speed.
+    tree = cKDTree(traj.xy[: t + 1])
+    dist, j = tree.query(xy[: t + 1], distance_upper_bound=1.0)
+    dh = np.abs(wrap_angle_from_minus_pi(heading[: t + 1] - traj.heading[np.minimum(j, t)]))
+    steps = np.arange(t + 1)
+    tracks = np.isfinite(dist) & (j < steps) & (dh < math.pi / 4)
+    if not tracks.any():
+        return False
+    k = int(np.argmax(tracks))
+    gap = float(np.hypot(*(traj.xy[k] - xy[k]))) - traj.dims.length
+    if gap > 0.0 and ego_lane is not None and other_lane is not None and other_lane is not ego_lane:
+        joined = road_map.best_lane_at(traj.xy[j[k]], traj.heading[j[k]])
+        ego_run = float(np.sum(np.hypot(*np.diff(traj.xy[: j[k] + 1], axis=0).T))) if j[k] else 0.0
+        other_run = float(np.sum(np.hypot(*np.diff(xy[: k + 1], axis=0).T))) if k else 0.0
+        if joined is not None and _follows(ego_lane, joined, ego_run) \
+                and not _follows(other_lane, joined, other_run):
+            return True
+    v_other = float(np.hypot(*(xy[min(k + 1, t)] - xy[k]))) / dt if k < t else 0.0
+    closing = max(v_other - float(traj.speed[k]), 0.0)
+    return gap >= closing * closing / (2.0 * idm.comfortable_deceleration) + idm.min_gap
+
+
+def _follows(start, lane, run: float, margin: float = 5.0) -> bool:
+    """Whether `lane` is `start` or lies ahead of it along lane successors (junction links, no
+    lane changes), entered within `run` + `margin` [m] of driving from the start of `start`
+    plus its length: i.e. whether a vehicle on `start` that drove `run` metres can be on `lane`
+    without having changed lanes."""
+    if lane is start:
+        return True
+    limit = start.length + run + margin
+    best = {start.id: start.length}          # lane id -> least distance [m] to its end
+    frontier = [(start.length, start.id, start)]
+    while frontier:
+        reach, _, current = heapq.heappop(frontier)
+        if reach > limit or reach > best.get(current.id, math.inf):
+            continue
+        for link in current.successors:
+            nxt = link.lane
+            if nxt is lane:
+                return True
+            end = reach + nxt.length
+            if end < best.get(nxt.id, math.inf):
+                best[nxt.id] = end
+                heapq.heappush(frontier, (end, nxt.id, nxt))
+    return False

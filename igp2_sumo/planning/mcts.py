@@ -8,13 +8,12 @@ goal, and r_term at the depth limit; it is back-propagated with the paper's 1-st
 off-policy update, Q(q, mu) += (target - Q) / N(q, mu), where target is r at the leaf and
 max over mu' of Q(q', mu') above it.
 
-Simulated segments are memoised per (sampled future, path of macro actions): with
-deterministic predictions every simulation after the first of a branch is free.
+Simulated segments are reused across samples that could not have changed them
+(`segment_reuse`); which collisions count against the ego is `collision.ego_collision`.
 """
 
 from __future__ import annotations
 
-import heapq
 import math
 from dataclasses import dataclass, field
 
@@ -25,11 +24,11 @@ from igp2_sumo.core.reward import RewardWeights, reward
 from igp2_sumo.core.state import AgentState
 from igp2_sumo.core.trajectory import Trajectory
 from igp2_sumo.planlibrary.closed_loop import ControlParams, RolloutSegment, simulate_macro
-from igp2_sumo.planlibrary.constant_velocity import lane_following_lanes
 from igp2_sumo.planlibrary.macro_actions import MacroAction, MacroKind, applicable_macro_actions
 from igp2_sumo.planlibrary.maneuvers import DrivingContext, ManeuverNotApplicable
-from igp2_sumo.planning.collision import first_collision
+from igp2_sumo.planning.collision import ego_collision
 from igp2_sumo.planning.predictors import Prediction
+from igp2_sumo.planning.segment_reuse import SegmentCache, SegmentEntry
 
 
 @dataclass(frozen=True)
@@ -111,129 +110,13 @@ class Node:
         return best.q if best is not None else None
 
 
-class _SegmentEntry:
-    """A simulated segment with the sample it was simulated under and the vehicles that came near it."""
-
-    __slots__ = ("choice", "segment", "tree", "k0", "k1", "relevant", "_near", "_box", "collisions")
-
-    def __init__(self, choice, segment, tree, k0, k1, relevant, box=None):
-        self.choice = choice
-        self.segment = segment
-        self.tree = tree
-        self.k0, self.k1 = k0, k1
-        self.relevant = relevant
-        self._near: dict = {}
-        self._box = box              # (lower-left, upper-right) [m] of the segment, widened by the radius
-        self.collisions: dict = {}   # sample -> the collision check's answer under it
-
-    @classmethod
-    def build(cls, choice, segment: RolloutSegment, prediction: Prediction, params: "MCTSParams",
-              others=None) -> "_SegmentEntry":
-        """The entry of a fresh segment; `others` (the sampled agents of `choice`, rows in the
-        prediction's vehicle order) lets the vehicles that stay clear of the segment's bounding
-        box be told apart in one pass instead of one k-d tree query each."""
-        traj = segment.trajectory
-        from scipy.spatial import cKDTree
-
-        xy = traj.xy
-        tree = cKDTree(xy)
-        k0 = max(0, int(round((traj.t[0] - prediction.t0) / prediction.dt)))
-        k1 = k0 + len(traj) + int(round(params.influence_lookahead / prediction.dt))
-        radius = params.influence_radius
-        box = (xy.min(axis=0) - radius, xy.max(axis=0) + radius)
-        entry = cls(choice, segment, tree, k0, k1, frozenset(), box)
-        if others is not None and others.count == len(choice) and others.steps:
-            window = others.xy[:, k0:k1]                      # each row: its hypothesis' xy[k0:k1]
-            inside = ((window >= box[0]) & (window <= box[1])).all(axis=-1).any(axis=-1)
-            for i, c in enumerate(choice):
-                if not inside[i]:
-                    entry._near[(i, c)] = False
-        entry.relevant = frozenset(i for i, c in enumerate(choice) if entry.near(i, c, prediction, params))
-        return entry
-
-    def near(self, vehicle: int, hypothesis: int, prediction: Prediction, params: "MCTSParams") -> bool:
-        """Whether a vehicle's hypothesis comes within the influence radius of the segment (points
-        outside the segment's box widened by the radius are farther than that from all of it)."""
-        key = (vehicle, hypothesis)
-        hit = self._near.get(key)
-        if hit is None:
-            xy = prediction.hypotheses[vehicle][hypothesis].xy[self.k0:self.k1]
-            if len(xy) == 0:
-                hit = False
-            elif self._box is not None and not ((xy >= self._box[0]) & (xy <= self._box[1])).all(axis=-1).any():
-                hit = False
-            else:
-                d, _ = self.tree.query(xy, distance_upper_bound=params.influence_radius)
-                hit = bool(np.isfinite(d).any())
-            self._near[key] = hit
-        return hit
-
-    def matches(self, choice, prediction: Prediction, params: "MCTSParams") -> bool:
-        if choice == self.choice:
-            return True
-        if self.segment is None or not params.reuse_segments:
-            return False
-        for i, (a, b) in enumerate(zip(choice, self.choice)):
-            if a != b and (i in self.relevant or self.near(i, a, prediction, params)) \
-                    and not _same_until(prediction, i, a, b, self.k1):
-                return False
-        return True
-
-
-_UNCHECKED = object()
-
-
-def _same_until(prediction: Prediction, vehicle: int, a: int, b: int, k1: int) -> bool:
-    """Whether two hypotheses of a vehicle are the same motion on the grid up to step k1 (past the
-    end of their rows they go on at constant velocity from the last sample, so equal rows stay
-    equal). Goals that part only at a later junction, and the maneuver hypotheses of one plan,
-    often share the first seconds exactly: a segment that ends before they part is the same under
-    either, so it is reused like one whose vehicles stayed away."""
-    if a > b:
-        a, b = b, a
-    memo = prediction.memo
-    key = ("same", vehicle, a, b, k1)
-    hit = memo.get(key)
-    if hit is None:
-        ha, hb = prediction.hypotheses[vehicle][a], prediction.hypotheses[vehicle][b]
-        hit = (np.array_equal(ha.xy[:k1], hb.xy[:k1]) and np.array_equal(ha.heading[:k1], hb.heading[:k1])
-               and np.array_equal(ha.speed[:k1], hb.speed[:k1]))
-        memo[key] = hit
-    return hit
-
-
-def _follows(start, lane, run: float, margin: float = 5.0) -> bool:
-    """Whether `lane` is `start` or lies ahead of it along lane successors (junction links, no
-    lane changes), entered within `run` + `margin` [m] of driving from the start of `start`
-    plus its length: i.e. whether a vehicle on `start` that drove `run` metres can be on `lane`
-    without having changed lanes."""
-    if lane is start:
-        return True
-    limit = start.length + run + margin
-    best = {start.id: start.length}          # lane id -> least distance [m] to its end
-    frontier = [(start.length, start.id, start)]
-    while frontier:
-        reach, _, current = heapq.heappop(frontier)
-        if reach > limit or reach > best.get(current.id, math.inf):
-            continue
-        for link in current.successors:
-            nxt = link.lane
-            if nxt is lane:
-                return True
-            end = reach + nxt.length
-            if end < best.get(nxt.id, math.inf):
-                best[nxt.id] = end
-                heapq.heappush(frontier, (end, nxt.id, nxt))
-    return False
-
-
 def _along(actions: list[MacroAction], connection) -> list[MacroAction]:
     """The actions that keep to a junction link the ego is already entering: its Exit, or a
     Continue through its internal lanes. (Switching to another link in the junction mouth
     would leave SUMO's route, and with it the foes' yielding, on the old one.)"""
-    via = set(map(id, connection.via))
+    via = set(connection.via)
     return [a for a in actions if (a.kind is MacroKind.EXIT and a.connection is connection)
-            or (a.kind in (MacroKind.CONTINUE, MacroKind.CONTINUE_NEXT_EXIT) and any(id(l) in via for l in a.lanes))]
+            or (a.kind in (MacroKind.CONTINUE, MacroKind.CONTINUE_NEXT_EXIT) and any(lane in via for lane in a.lanes))]
 
 
 @dataclass(frozen=True, eq=False)
@@ -287,8 +170,8 @@ class MCTS:
         """
         p = self.params
         root = Node(depth=0)
-        cache: dict = {}
         self._prediction = prediction
+        cache = SegmentCache(prediction, p)
         self._root_lane = root_lane
         self._root_connection = root_connection
         self._resume = resume
@@ -316,7 +199,7 @@ class MCTS:
 
     # -- one simulation -------------------------------------------------------------------
     def _simulate(self, root: Node, state: AgentState, goal: Goal, context: DrivingContext, sample_key,
-                  sampled, cache: dict, forced_followup) -> None:
+                  sampled, cache: SegmentCache, forced_followup) -> None:
         p = self.params
         node = root
         current = state
@@ -467,21 +350,16 @@ class MCTS:
         return max(options, key=lambda s: s.q + c * math.sqrt(log_n / s.visits))
 
     def _segment(self, action: MacroAction, state: AgentState, context: DrivingContext, goal: Goal,
-                 sample_key, keys, cache) -> tuple[RolloutSegment | None, str | None]:
-        """The closed-loop segment of `action` from `state` under this simulation's sample.
-
-        A segment only depends on the vehicles that came near the ego while it ran (leaders,
-        priority traffic at a give-way); the others' sampled futures cannot change it. So a
-        segment simulated under one sample is reused for another that differs only in
-        vehicles that stay `influence_radius` away from it under both samples (the collision
-        check, which is cheap, is always redone with this simulation's others)."""
-        key = (keys, round(state.x, 2), round(state.y, 2), round(state.heading, 3), round(state.speed, 2))
-        entries = cache.setdefault(key, [])
-        for entry in entries:
-            if entry.matches(sample_key, self._prediction, self.params):
-                if entry.segment is None:
-                    return None, None
-                return entry.segment, self._entry_collision(entry, sample_key, context)
+                 sample_key, keys, cache: SegmentCache) -> tuple[RolloutSegment | None, str | None]:
+        """The closed-loop segment of `action` from `state` under this simulation's sample, and
+        the vehicle it collides with: a segment simulated under an earlier sample when it
+        serves this one (`segment_reuse`), else a fresh simulation."""
+        entries = cache.entries(keys, state)
+        entry = cache.find(entries, sample_key)
+        if entry is not None:
+            if entry.segment is None:
+                return None, None
+            return entry.segment, self._entry_collision(entry, sample_key, context)
         resume = None
         if self._resume is not None and len(keys) == 1 and keys[0] == self._resume[0]:
             resume = self._resume[1]
@@ -490,145 +368,19 @@ class MCTS:
                                      max_duration=self.params.max_macro_duration, params=self.control,
                                      resume=resume)
         except ManeuverNotApplicable:
-            entries.append(_SegmentEntry(sample_key, None, None, 0, 0, frozenset()))
+            entries.append(SegmentEntry.not_applicable(sample_key))
             return None, None
-        entry = _SegmentEntry.build(sample_key, segment, self._prediction, self.params, context.others)
+        entry = SegmentEntry.build(sample_key, segment, self._prediction, self.params, context.others)
         entries.append(entry)
         return segment, self._entry_collision(entry, sample_key, context)
 
-    def _entry_collision(self, entry: _SegmentEntry, sample_key, context: DrivingContext) -> str | None:
+    def _entry_collision(self, entry: SegmentEntry, sample_key, context: DrivingContext) -> str | None:
         """`_collision` of a cached segment under a sample, checked once per (segment, sample)."""
-        hit = entry.collisions.get(sample_key, _UNCHECKED)
-        if hit is _UNCHECKED:
-            hit = entry.collisions[sample_key] = self._collision(entry.segment.trajectory, context)
-        return hit
+        return entry.collision_under(sample_key, lambda traj: self._collision(traj, context))
 
     def _collision(self, traj: Trajectory, context: DrivingContext) -> str | None:
-        """The id of the first vehicle the ego collides with along `traj`, or None.
-
-        A vehicle that was following the ego in its lane when the segment began and runs into
-        it from behind is not counted: predictions do not react to the ego, but a follower
-        keeps its distance (SUMO's car-following does, so do people). Counting it would make
-        every action that slows down (yielding, stopping) look like a collision."""
-        others = context.others
-        if others is None or others.count == 0 or len(traj) < 2:
-            return None
-        k0 = others.index(traj.t[0])
-        k1 = k0 + len(traj)
-        xy, heading, _ = others.window(k0, k1)
-        keep = np.ones(others.count, dtype=bool)
-        while keep.any():
-            rows = np.nonzero(keep)[0]
-            hit = first_collision(traj.xy, traj.heading, traj.dims.length, traj.dims.width,
-                                  xy[rows], heading[rows], others.length[rows], others.width[rows])
-            if hit is None:
-                return None
-            t, i = hit[0], int(rows[hit[1]])
-            if not (self._rear_ended_by_follower(traj, t, xy[i], heading[i], context)
-                    or self._gives_way_to_ego(traj, t, xy[i], heading[i], context)):
-                return others.ids[i]
-            keep[i] = False
-        return None
-
-    def _gives_way_to_ego(self, traj: Trajectory, t: int, xy: np.ndarray, heading: np.ndarray,
-                          context: DrivingContext) -> bool:
-        """Whether the other vehicle (positions xy (T, 2) and headings over the segment), hitting
-        the ego at step t inside a junction, has to give way to the ego there and would not have
-        entered the junction more than the give-way time gap before it: it waits in reality
-        (SUMO's foes yield to the ego when its route crosses the junction; our own give-way
-        waits for a priority vehicle that close), while a constant-velocity prediction drives on
-        regardless."""
-        road_map = context.road_map
-
-        def link_at(points, headings):
-            """The junction link a vehicle drives at the collision (the internal lane it is on then,
-            or soon after: where internal lanes overlap, the later one is less ambiguous) and the
-            first step it is on an internal lane of that junction."""
-            link = None
-            for k in range(t, min(len(points), t + 21), 2):
-                lane = road_map.best_lane_at(points[k], headings[k])
-                if lane is not None and lane.is_internal and lane.connection is not None:
-                    link = lane.connection
-                    if k > t:
-                        break
-            if link is None or link.junction is None:
-                return None, None
-            for k in range(0, t + 1, 3):
-                lane = road_map.best_lane_at(points[k], headings[k])
-                if lane is not None and lane.is_internal and lane.junction_id == link.junction.id:
-                    return link, k
-            return link, t
-
-        near = road_map.lanes_at(traj.xy[t]) + road_map.lanes_at(xy[t])
-        if not any(lane.is_internal for lane in near):
-            return False                       # not a collision inside a junction
-        ego_link, k_ego = link_at(traj.xy, traj.heading)
-        other_link, k_other = link_at(xy, heading)
-        if ego_link is None or other_link is None:
-            return False
-        junction = ego_link.junction
-        if other_link.junction is not junction or other_link is ego_link:
-            return False
-        if not junction.must_yield(other_link, ego_link) or junction.must_yield(ego_link, other_link):
-            return False
-        gap = context.params.give_way.time_gap / self.params.dt
-        return k_other >= k_ego - gap
-
-    def _rear_ended_by_follower(self, traj: Trajectory, t: int, xy: np.ndarray, heading: np.ndarray,
-                                context: DrivingContext) -> bool:
-        """Whether the other vehicle (positions xy (T, 2) and headings over the segment) hits the
-        ego from behind at step t as a follower that had room to keep its distance: it was behind
-        the ego in its lane when the segment began, or it came into the ego's tracks (where the
-        ego had driven before) far enough behind to brake comfortably for it, or it changed
-        lanes into the ego's tracks behind the ego while the ego kept to its own lanes (it cut in
-        behind; a prediction does not see the ego, but a driver only changes into a gap it can
-        keep, and SUMO's lane-change model waits for one). A car the ego cuts in front of
-        without that room is the ego's collision; so is one that comes across into the ego
-        (side by side, before it is behind the ego in its tracks)."""
-        def behind_aligned(k: int) -> bool:
-            h = traj.heading[k]
-            rel = xy[k] - traj.xy[k]
-            along = rel[0] * math.cos(h) + rel[1] * math.sin(h)
-            dh = abs((heading[k] - h + math.pi) % (2.0 * math.pi) - math.pi)
-            return along < 0.0 and dh < math.pi / 4
-
-        if not behind_aligned(t):
-            return False
-        road_map = context.road_map
-        ego_lane = road_map.best_lane_at(traj.xy[0], traj.heading[0])
-        other_lane = road_map.best_lane_at(xy[0], heading[0])
-        if ego_lane is not None and other_lane is not None:
-            if other_lane is ego_lane:
-                if float(ego_lane.local_coordinates(xy[0])[0]) < float(ego_lane.local_coordinates(traj.xy[0])[0]):
-                    return True
-            else:
-                gap = float(np.hypot(*(traj.xy[0] - xy[0])))
-                if ego_lane in lane_following_lanes(other_lane, gap + ego_lane.length + other_lane.length):
-                    return True
-        # Came in behind the ego during the segment: the first step its centre is on the ego's
-        # own earlier path, heading the same way, and the gap then against its closing speed.
-        from scipy.spatial import cKDTree
-
-        tree = cKDTree(traj.xy[: t + 1])
-        dist, j = tree.query(xy[: t + 1], distance_upper_bound=1.0)
-        dh = np.abs((heading[: t + 1] - traj.heading[np.minimum(j, t)] + np.pi) % (2 * np.pi) - np.pi)
-        steps = np.arange(t + 1)
-        tracks = np.isfinite(dist) & (j < steps) & (dh < math.pi / 4)
-        if not tracks.any():
-            return False
-        k = int(np.argmax(tracks))
-        gap = float(np.hypot(*(traj.xy[k] - xy[k]))) - traj.dims.length
-        if gap > 0.0 and ego_lane is not None and other_lane is not None and other_lane is not ego_lane:
-            joined = road_map.best_lane_at(traj.xy[j[k]], traj.heading[j[k]])
-            ego_run = float(np.sum(np.hypot(*np.diff(traj.xy[: j[k] + 1], axis=0).T))) if j[k] else 0.0
-            other_run = float(np.sum(np.hypot(*np.diff(xy[: k + 1], axis=0).T))) if k else 0.0
-            if joined is not None and _follows(ego_lane, joined, ego_run) \
-                    and not _follows(other_lane, joined, other_run):
-                return True
-        dt = self.params.dt
-        v_other = float(np.hypot(*(xy[min(k + 1, t)] - xy[k]))) / dt if k < t else 0.0
-        closing = max(v_other - float(traj.speed[k]), 0.0)
-        return gap >= closing * closing / (2.0 * self.control.idm.comfortable_deceleration) + self.control.idm.min_gap
+        """`collision.ego_collision` with this search's time step and IDM parameters."""
+        return ego_collision(traj, context, self.params.dt, self.control.idm)
 
     def _goal_reward(self, pieces: list[Trajectory]) -> float:
         """Normalised reward of the concatenated pieces, once per sequence of (cached) segments."""
