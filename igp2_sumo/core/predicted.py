@@ -14,6 +14,7 @@ import numpy as np
 
 from igp2_sumo.core.state import AgentState
 from igp2_sumo.core.trajectory import Trajectory
+from igp2_sumo.map.geometry import wrap_angle
 
 
 @dataclass(frozen=True, eq=False)
@@ -32,6 +33,12 @@ class PredictedAgents:
     # Several rows may be alternative hypotheses for one vehicle (same id); `weights` are
     # their probabilities (summing to 1 per vehicle). None means one certain row per vehicle.
     weights: np.ndarray | None = None
+    # Rows that are named hypotheses (MCTS samples, `planning.predictors.SampledAgents`): a key
+    # per row, and a memo shared by every sample of one prediction, so that work on one row (its
+    # projection onto a path, its relevance to a give-way) is done once per hypothesis. Empty
+    # keys / None: nothing is shared.
+    row_keys: tuple = ()
+    memo: dict | None = None
 
     def weight_of(self, row: int) -> float:
         return 1.0 if self.weights is None else float(self.weights[row])
@@ -125,7 +132,7 @@ class PredictedAgents:
             before = times < traj.t[0]
             if before.any():          # not yet observed: hold its first state
                 xy[i, before] = [traj.x[0], traj.y[0]]
-        heading = np.pi - np.mod(np.pi - heading, 2 * np.pi)
+        heading = wrap_angle(heading)
         return cls(tuple(ids), t0, dt, xy, heading, speed,
                    np.array([t.dims.length for t in trajectories]),
                    np.array([t.dims.width for t in trajectories]), tuple(lane_ids),

@@ -21,6 +21,7 @@ from igp2_sumo.core.goals import Goal
 from igp2_sumo.core.state import AgentState
 from igp2_sumo.core.trajectory import Trajectory
 from igp2_sumo.core.vehicle_model import BicycleParams, bicycle_step
+from igp2_sumo.map.geometry import wrap_angle, wrap_angle_from_minus_pi
 from igp2_sumo.planlibrary.give_way import CONSERVATIVE, arrival_time, conflict_zone
 from igp2_sumo.planlibrary.macro_actions import MacroAction
 from igp2_sumo.planlibrary.maneuvers import GIVE_WAY_LINE_MARGIN as _LINE_MARGIN
@@ -118,13 +119,13 @@ def leader_line(maneuver: Maneuver) -> Polyline:
     lane-follow would go without a choice (to the stop line where the road ends in a junction
     that needs one). Leaders are looked for along it: a lane-follow that ends 20 m before a
     junction must still see the car standing at the line, or it arrives too fast to stop."""
-    line = getattr(maneuver, "_leader_line", None)
+    line = maneuver.leader_path
     if line is not None:
         return line
     path = maneuver.path
     pts = _leader_tail(tuple(maneuver.lanes), path.points[-1]) if maneuver.lanes else np.zeros((0, 2))
     line = Polyline(np.vstack([path.points, pts])) if len(pts) else path
-    maneuver._leader_line = line
+    maneuver.leader_path = line
     return line
 
 
@@ -151,11 +152,11 @@ def _build_leader_tail(lanes: tuple, end: np.ndarray) -> np.ndarray:
 
 def _line_box(maneuver: Maneuver, margin: float) -> tuple[np.ndarray, np.ndarray]:
     """(lower-left, upper-right) [m] of the leader line's vertices, widened by `margin`."""
-    box = getattr(maneuver, "_leader_box", None)
+    box = maneuver.leader_box
     if box is None or box[0] != margin:
         pts = leader_line(maneuver).points
         box = (margin, pts.min(axis=0) - margin, pts.max(axis=0) + margin)
-        maneuver._leader_box = box
+        maneuver.leader_box = box
     return box[1], box[2]
 
 
@@ -164,10 +165,9 @@ def _project_near(maneuver: Maneuver, points: np.ndarray, corridor: float) -> tu
     the nearest vertex (a k-d tree kept on the maneuver) and its two segments; points farther
     than `corridor` + spacing get d = inf."""
     path = leader_line(maneuver)
-    tree = getattr(maneuver, "_kdtree", None)
+    tree = maneuver.leader_tree
     if tree is None:
-        tree = cKDTree(path.points)
-        maneuver._kdtree = tree
+        tree = maneuver.leader_tree = cKDTree(path.points)
     pts = path.points
     n_pts = len(pts)
     dist, j = tree.query(points, distance_upper_bound=corridor + 2.0)
@@ -221,17 +221,13 @@ class _Leaders:
         rows: list = [[] for _ in range(t)]
         self.rows = rows
         self.k0, self.k1 = k, k + t
-        # MCTS samples (`row_keys`, `memo`: see planning.predictors.SampledAgents): a row's
+        # Rows that are sampled hypotheses (`PredictedAgents.row_keys`, `memo`): a row's
         # projection onto this maneuver's path is the same in every simulation that sampled it.
-        keys = getattr(others, "row_keys", None)
-        memo = getattr(others, "memo", None)
+        keys, memo = others.row_keys, others.memo
         if memo is None or not keys or others.weights is not None:
             per_row = self._project_rows(np.arange(n), xy, heading, speed)
         else:
-            store = memo.get(("leaders", id(self.maneuver)))
-            if store is None:
-                store = memo[("leaders", id(self.maneuver))] = (self.maneuver, {})   # holds the maneuver: id stays its
-            store = store[1]
+            store = memo.setdefault(("leaders", self.maneuver), {})
             per_row = [store.get((k, t, keys[i])) for i in range(n)]
             missing = [i for i, found in enumerate(per_row) if found is None]
             if missing:
@@ -273,7 +269,7 @@ class _Leaders:
             return out
         path_heading = np.asarray(line.heading_at(np.clip(s[idx], 0.0, line.length - 1e-6))).reshape(-1)
         h = heading[vehicles_all].reshape(-1)[idx]
-        dh = np.abs(np.pi - np.mod(np.pi - (h - path_heading), 2 * np.pi))
+        dh = np.abs(wrap_angle(h - path_heading))
         idx = idx[dh < math.pi / 3]
         if not len(idx):
             return out
@@ -472,7 +468,7 @@ class MacroActionExecutor:
             la = steering.min_lookahead
         tx, ty = tr.point_at(s + la)
         desired_heading = math.atan2(ty - y, tx - x)
-        err = (desired_heading - heading + math.pi) % (2.0 * math.pi) - math.pi
+        err = wrap_angle_from_minus_pi(desired_heading - heading)
         return acc, steering.gain * err
 
     def _observed_leader(self, s_ego: float, half_length: float) -> tuple[float | None, float]:
@@ -481,7 +477,7 @@ class MacroActionExecutor:
         s, d = _project_near(self.maneuver, obs[:, :2], self.params.leader_lateral + 1.0)
         path = leader_line(self.maneuver)
         heading = np.asarray(path.heading_at(np.clip(s, 0.0, path.length - 1e-6)), dtype=float).reshape(-1)
-        dh = np.abs(np.pi - np.mod(np.pi - (obs[:, 2] - heading), 2 * np.pi))
+        dh = np.abs(wrap_angle(obs[:, 2] - heading))
         ahead = (np.abs(d) < self.params.leader_lateral) & (dh < math.pi / 3) & (s > s_ego)
         if not ahead.any():
             return None, 0.0

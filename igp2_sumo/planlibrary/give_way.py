@@ -178,20 +178,15 @@ class GiveWayMonitor:
             return
         xy, _, speed = others.window(0, steps)
         n, t = xy.shape[0], xy.shape[1]
-        keys = getattr(others, "row_keys", None)
-        memo = getattr(others, "memo", None)
+        keys, memo = others.row_keys, others.memo
         if memo is None or not keys:
             self.in_zone, self.on_priority = self._relevance(xy.reshape(-1, 2), speed.reshape(-1))
             self.in_zone = self.in_zone.reshape(n, t)
             self.on_priority = self.on_priority.reshape(n, t)
         else:
-            # MCTS samples (planning.predictors.SampledAgents): a row's relevance to this zone is
-            # the same in every simulation that sampled it
-            mkey = ("give-way", id(zone), policy, params, t)
-            store = memo.get(mkey)
-            if store is None:
-                store = memo[mkey] = (zone, {})            # holds the zone: its id stays its own
-            store = store[1]
+            # rows that are sampled hypotheses: a row's relevance to this zone is the same in
+            # every simulation that sampled it
+            store = memo.setdefault(("give-way", zone, policy, params, t), {})
             missing = [i for i in range(n) if keys[i] not in store]
             if missing:
                 zin, prio = self._relevance(xy[missing].reshape(-1, 2), speed[missing].reshape(-1))
@@ -218,9 +213,9 @@ class GiveWayMonitor:
         oncoming vehicles on priority lanes have passed) a vehicle standing on the approach of a
         link that itself yields (a roundabout entry, a minor road, a left turn across traffic)
         waits at its own line and is not oncoming: it would block us for as long as it stands.
-        One standing where it has the free right of way (S4's V1 stopping to let us in, S2's V1
-        on the priority road) has not passed and still counts, as do vehicles in the zone or on
-        a foe link's internal lanes (inside the junction, not yet past our path)."""
+        One standing where it has the free right of way (stopping to let us in, or queued on the
+        priority road) has not passed and still counts, as do vehicles in the zone or on a foe
+        link's internal lanes (inside the junction, not yet past our path)."""
         zone, params = self.zone, self.params
         in_zone = np.zeros(len(xy), dtype=bool)
         if zone.zone_tree is not None:

@@ -23,7 +23,8 @@ from igp2_sumo.core.state import AgentState
 from igp2_sumo.core.trajectory import Trajectory
 from igp2_sumo.map.lane import Connection, Lane
 from igp2_sumo.map.polyline import Polyline
-from igp2_sumo.map.road_map import RoadMap, wrap_angle
+from igp2_sumo.map.geometry import wrap_angle
+from igp2_sumo.map.road_map import RoadMap
 from igp2_sumo.planlibrary.give_way import (PREDICTED, GiveWayMonitor, GiveWayParams, arrival_time,
                                             conflict_zone)
 from igp2_sumo.planlibrary.paths import (LaneSequence, follow_lanes, offset_path, path_curvature,
@@ -70,7 +71,7 @@ class DrivingContext:
     signals: Mapping[str, str] = field(default_factory=dict)   # "tls_id:link_index" -> SUMO state char
     goal: Goal | None = None
     horizon_steps: int = 400
-    _monitors: dict = field(default_factory=dict)
+    _monitors: dict = field(default_factory=dict)     # connection -> its GiveWayMonitor
     # Built maneuvers by (macro action, index, rounded start state): maneuvers do not depend on
     # the other vehicles, so contexts made by `with_others` share this cache.
     maneuver_cache: dict = field(default_factory=dict)
@@ -81,14 +82,13 @@ class DrivingContext:
         return self.signals.get(f"{connection.tls_id}:{connection.tl_link_index}")
 
     def monitor(self, connection: Connection) -> GiveWayMonitor:
-        key = id(connection)
-        mon = self._monitors.get(key)
+        mon = self._monitors.get(connection)
         if mon is None:
             others = self.others if self.others is not None else PredictedAgents.empty()
             mon = GiveWayMonitor(conflict_zone(connection, self.params.give_way), others,
                                  self.horizon_steps, self.params.give_way, self.give_way_policy,
                                  self.signal_of(connection))
-            self._monitors[key] = mon
+            self._monitors[connection] = mon
         return mon
 
     def with_others(self, others: PredictedAgents | None) -> "DrivingContext":
@@ -110,6 +110,10 @@ class Maneuver:
     description: str = ""
     envelope: np.ndarray | None = None      # braking envelope of the targets [m/s]
     past_line: bool = False                 # give-way built for a vehicle already over the line
+    # closed-loop execution's leader lookups, built on first use (`closed_loop.leader_line`)
+    leader_path: Polyline | None = field(default=None, init=False, repr=False)
+    leader_box: tuple | None = field(default=None, init=False, repr=False)      # (margin, lower-left, upper-right)
+    leader_tree: object = field(default=None, init=False, repr=False)           # cKDTree of leader_path's points
 
     @property
     def yields(self) -> bool:

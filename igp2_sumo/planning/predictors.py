@@ -49,11 +49,8 @@ class SampledAgents(PredictedAgents):
 
     Work that depends on one row only (a row projected onto a maneuver's path, its relevance
     to a junction's give-way) is the same in every simulation that samples that hypothesis:
-    `memo` (one dict per Prediction) keeps it across the simulations of a search."""
-
-    row_keys: tuple = ()
-    memo: dict | None = None
-
+    `row_keys` and `memo` (one dict per Prediction), declared on `PredictedAgents`, keep it
+    across the simulations of a search."""
 
 
 @dataclass(frozen=True, eq=False)
