@@ -210,8 +210,8 @@ def _next_exit_lanes(lane: Lane, horizon: float) -> list[Lane]:
 def _continue_next_exit(state: AgentState, lane: Lane, p) -> list[MacroAction]:
     """Continue next exit (in a roundabout, not on its outer lane): follow the ring lane to the
     end of the ring edge where the next exit leaves. The ring itself needs no yielding, so the
-    lane-follow runs right up to that exit point (the inner ring lanes of S3 are 17.6 m long,
-    shorter than the give-way distance `continue_end` would keep clear)."""
+    lane-follow runs right up to that exit point (an inner ring lane can be shorter than the
+    give-way distance `continue_end` would keep clear)."""
     if not lane.in_roundabout or lane.right is None:
         return []
     ring = _next_exit_lanes(lane, p.follow_horizon)

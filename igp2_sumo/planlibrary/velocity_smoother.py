@@ -37,6 +37,7 @@ import numpy as np
 from scipy.linalg import solveh_banded
 
 from igp2_sumo.core.trajectory import Trajectory
+from igp2_sumo.map.geometry import time_derivative
 
 __all__ = ["SmootherParams", "SmoothingResult", "VelocitySmoother", "feasible_profile",
            "profile_times"]
@@ -50,9 +51,8 @@ _FAR = 1.0e6  # [m] position of the padding knots beyond the known targets
 class SmootherParams:
     """Velocity smoother settings; defaults are the paper's lambda and our vehicle limits.
 
-    dt 0.25 s (not 0.1 s) makes the NLP 2.5x smaller (~1.8x faster); with lambda scaled to the
-    step, the benchmark trajectory differs from a dt=0.1 s solve by 0.07 m/s and 4 ms of arrival
-    time. Abrupt target steps are coarser (see benchmarks/README.md); use dt=0.1 for those.
+    dt 0.25 s (not 0.1 s) makes the NLP 2.5 times smaller, with lambda scaled to the step; abrupt
+    target steps come out coarser, use dt=0.1 for those (figures: benchmarks/README.md).
     """
 
     lambda_acc: float = 10.0        #: weight of the squared speed changes per lambda_dt step (paper: 10)
@@ -291,18 +291,6 @@ def _simplify(ks: np.ndarray, kv: np.ndarray, tol: float) -> tuple[np.ndarray, n
     return ks[idx], kv[idx]
 
 
-def _time_derivative(values: np.ndarray, times: np.ndarray) -> np.ndarray:
-    """d values / d t by finite differences; steps with no time (stops, duplicates) count as 0."""
-    if len(values) < 2:
-        return np.zeros(len(values))
-    dt = np.diff(times)
-    seg = np.where(dt > 1e-9, np.diff(values) / np.where(dt > 1e-9, dt, 1.0), 0.0)
-    out = np.empty(len(values))
-    out[0], out[-1] = seg[0], seg[-1]
-    out[1:-1] = 0.5 * (seg[:-1] + seg[1:])
-    return out
-
-
 @dataclass
 class _Segment:
     """A moving part of the path: kappa's knots [m] (increasing) and values [m/s] with rounding."""
@@ -389,7 +377,7 @@ class VelocitySmoother:
         speed[lo:] = res.speeds[lo - anchor:]
         t[lo:] = res.times[lo - anchor:]
         acc = np.array(trajectory.acceleration, dtype=float)
-        new_acc = _time_derivative(speed, t)
+        new_acc = time_derivative(speed, t)
         acc[from_index:] = new_acc[from_index:]
         out = Trajectory(t=t, x=trajectory.x, y=trajectory.y, heading=trajectory.heading,
                          speed=speed, acceleration=acc, dims=trajectory.dims)

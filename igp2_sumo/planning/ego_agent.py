@@ -22,6 +22,7 @@ from igp2_sumo.core.predicted import PredictedAgents
 from igp2_sumo.core.reward import RewardWeights
 from igp2_sumo.core.state import AgentState
 from igp2_sumo.core.vehicle_model import bicycle_step
+from igp2_sumo.map.geometry import wrap_angle_from_minus_pi
 from igp2_sumo.map.road_map import RoadMap
 from igp2_sumo.planlibrary.closed_loop import ControlParams, MacroActionExecutor
 from igp2_sumo.planlibrary.constant_velocity import constant_velocity_prediction
@@ -44,9 +45,7 @@ class AgentParams:
     # Goal recognition only for the vehicles that can matter: with at least `prune_min_vehicles`
     # in view, one farther than `prune_distance` [m] whose distance to the ego grows (it drives
     # away, or the ego cannot catch up with it) is predicted at constant velocity along its lane
-    # instead. None (default): recognise every vehicle. At 25 m it saved ~20% of the recognition
-    # work on town1/route_09, but the live town runs planned no faster (MCTS took longer with
-    # those constant-velocity rows): benchmarks/README.md, "Planning step".
+    # instead. None (default): recognise every vehicle (why: benchmarks/README.md, "Planning step").
     prune_distance: float | None = None
     prune_min_vehicles: int = 5
 
@@ -167,8 +166,8 @@ class PlanningAgent:
             for lane in dict.fromkeys(lanes):
                 if lane.contains(xy, margin=0.3):
                     s, d = lane.local_coordinates(xy)
-                    dh = abs((lane.heading_at(min(max(s, 0.0), lane.length))
-                              - frame.ego.heading + np.pi) % (2 * np.pi) - np.pi)
+                    dh = abs(wrap_angle_from_minus_pi(lane.heading_at(min(max(s, 0.0), lane.length))
+                                                      - frame.ego.heading))
                     # the nearest centre line: half way through a lane change the ego is on the
                     # new lane (taking the old one made the replan steer back into it)
                     if dh < np.pi / 3 and abs(d) < best_d - 1e-6:

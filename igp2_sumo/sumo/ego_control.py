@@ -100,9 +100,8 @@ class EgoController:
         state = cmd.state
         fx, fy = front_from_centre(state.position, state.heading, self.length)
         v = self.sim.vehicle
-        # matchThreshold 10 m (SUMO's default is 100 m): the commanded front is always near a lane,
-        # and SUMO then matches it against fewer lanes (moveToXY cost about 110 us at 100 m, 70 at
-        # 20 m, 50 at 10 m on S4; identical runs on S1-S4, both irrational variants and two towns).
+        # the commanded front is always near a lane: a small matchThreshold (SUMO's default is
+        # 100 m) lets SUMO match it against fewer lanes (costs: benchmarks/README.md, "Bridge")
         v.moveToXY(self.ego_id, "", -1, fx, fy, sumo_angle(state.heading), keepRoute=2, matchThreshold=MATCH_THRESHOLD)
         v.setSpeed(self.ego_id, max(float(state.speed), 0.0))
         lane_ids = tuple(cmd.route_lane_ids or ())
