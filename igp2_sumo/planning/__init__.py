@@ -1,4 +1,12 @@
-"""Ego planning: MCTS over macro actions with IGP2's predictions or a baseline's (paper, III-E, IV-B)."""
+"""Ego planning: MCTS over macro actions with IGP2's predictions or a baseline's (paper, III-E, IV-B).
+
+Modules:
+- predictors: what MCTS assumes the other vehicles do (`Prediction`, one per planner)
+- mcts: the search (paper, Algorithm 2): selection, rollouts, backpropagation
+- segment_reuse: reusing a simulated segment across samples that could not have changed it
+- collision: the first box overlap along a rollout and which collisions are the ego's
+- ego_agent: the ego driver: predict, plan at 1 Hz, execute in closed loop in between
+"""
 
 from __future__ import annotations
 
