@@ -10,6 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from igp2_sumo.core.trajectory import Trajectory
+from igp2_sumo.map.geometry import time_derivative
 from igp2_sumo.planlibrary import velocity_smoother as vsm
 from igp2_sumo.planlibrary.velocity_smoother import (SmootherParams, VelocitySmoother,
                                                      feasible_profile, profile_times)
@@ -318,7 +319,7 @@ def test_smooth_trajectory_keeps_the_observed_part():
     assert out.speed[k - 1] == traj.speed[k - 1]
     assert not np.allclose(out.speed[k:], traj.speed[k:])  # smoothed after k
     # accelerations follow the new speeds; within the limit
-    np.testing.assert_allclose(out.acceleration[k:], vsm._time_derivative(out.speed, out.t)[k:])
+    np.testing.assert_allclose(out.acceleration[k:], time_derivative(out.speed, out.t)[k:])
     assert np.abs(out.acceleration[k:]).max() <= PARAMS.a_max + 0.05
     # from_index 0 re-times everything from the first state
     out0, res0 = SMOOTHER.smooth_trajectory(traj)

@@ -119,6 +119,14 @@ def _along(actions: list[MacroAction], connection) -> list[MacroAction]:
             or (a.kind in (MacroKind.CONTINUE, MacroKind.CONTINUE_NEXT_EXIT) and any(lane in via for lane in a.lanes))]
 
 
+def _joined(pieces: list[Trajectory]) -> Trajectory:
+    """The segments of one simulation as one trajectory."""
+    traj = pieces[0]
+    for piece in pieces[1:]:
+        traj = traj.concat(piece)
+    return traj
+
+
 @dataclass(frozen=True, eq=False)
 class SearchResult:
     """The chosen macro action, the plan below it and the tree for inspection."""
@@ -388,9 +396,7 @@ class MCTS:
         hit = self._rewards.get(key)
         if hit is not None and all(a is b for a, b in zip(hit[0], pieces)):
             return hit[1]
-        traj = pieces[0]
-        for piece in pieces[1:]:
-            traj = traj.concat(piece)
+        traj = _joined(pieces)
         value = reward(traj, self.reward_weights).normalised
         self._rewards[key] = (tuple(pieces), value)
         return value
@@ -398,9 +404,7 @@ class MCTS:
     def _depth_reward(self, pieces: list[Trajectory], goal: Goal, context: DrivingContext) -> float:
         if self.params.depth_limit_reward != "heuristic":
             return self.params.r_term
-        traj = pieces[0]
-        for piece in pieces[1:]:
-            traj = traj.concat(piece)
+        traj = _joined(pieces)
         so_far = reward(traj, self.reward_weights)
         v_max = max(lane.speed_limit for lane in context.road_map.lanes.values())
         remaining = goal.distance(traj.final_state.position) / max(v_max, 1.0)
