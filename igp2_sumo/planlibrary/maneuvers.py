@@ -170,7 +170,7 @@ class Maneuver:
         k = _grid_index(context, traj.end_time)
         while k < context.horizon_steps - 1 and mon.must_wait(k, from_standstill):
             k += 1
-        t_go = (context.others.t0 if context.others is not None else 0.0) + k * _dt(context)
+        t_go = (context.others.t0 if context.others is not None else 0.0) + k * _grid_step(context)
         if t_go > traj.end_time + 1e-6:
             end = traj.final_state
             traj = traj.concat(stationary(end.position, end.heading, traj.end_time, t_go - traj.end_time,
@@ -178,7 +178,8 @@ class Maneuver:
         return traj
 
 
-def _dt(context: DrivingContext) -> float:
+def _grid_step(context: DrivingContext) -> float:
+    """Time step [s] of the prediction grid (the rollout default when nobody is predicted)."""
     return context.others.dt if context.others is not None else 0.1
 
 

@@ -312,7 +312,7 @@ class _Segment:
             return np.full(np.shape(x), self.values[0])
         return _kappa_np(x, self.knots, self.values, self.eps, self.a, self.b)
 
-    def pl(self, x) -> np.ndarray:
+    def kappa_linear(self, x) -> np.ndarray:
         """kappa itself (piecewise linear) [m/s] at x [m]."""
         return np.interp(x, self.knots, self.values)
 
@@ -519,8 +519,8 @@ class VelocitySmoother:
             q = s[a:b + 1]
             # between solution points the interpolated speed could cut above a V-shaped kappa:
             # keep it at kappa there (plus any braking-ramp excess of the solution)
-            excess = np.maximum(vi - seg.pl(xi), 0.0)
-            limit = seg.pl(q[1:]) + np.interp(q[1:], xi, excess)
+            excess = np.maximum(vi - seg.kappa_linear(xi), 0.0)
+            limit = seg.kappa_linear(q[1:]) + np.interp(q[1:], xi, excess)
             speeds[a + 1:b + 1] = np.minimum(np.interp(q[1:], xi, vi), limit)
             times[a + 1:b + 1] = np.interp(q[1:], xi, ti)
             if ends_in_stop:
@@ -620,7 +620,7 @@ class VelocitySmoother:
         # explicit Euler brakes from u to w over (u^2 - w^2)/(2a) + (u - w) dt/2: the continuous
         # profile of the speeds shifted by a dt/2 brakes early enough for the discrete dynamics
         h = 0.5 * p.a_max * p.dt
-        fp = feasible_profile(pts, seg.pl(pts) + h, v + h, p.a_max, p.v_max + h) - h
+        fp = feasible_profile(pts, seg.kappa_linear(pts) + h, v + h, p.a_max, p.v_max + h) - h
         fp = np.maximum(fp, 0.0)
         return pts, fp, profile_times(pts, fp, min_speed=1e-6)
 
@@ -659,7 +659,7 @@ class VelocitySmoother:
         cnt = i1 - i0
         grid = np.zeros((5, m))
         gx, gv = grid[0], grid[1]
-        gx[0], gv[0] = x, float(seg.pl(x))
+        gx[0], gv[0] = x, float(seg.kappa_linear(x))
         gx[1:1 + cnt] = ks[i0:i1]
         gv[1:1 + cnt] = seg.values[i0:i1]
         if cnt > 0 and gx[1] - gx[0] < 1e-9:  # the window starts on a knot
