@@ -19,6 +19,7 @@ from scipy.spatial import cKDTree
 
 from igp2_sumo.core.predicted import PredictedAgents
 from igp2_sumo.map.lane import Connection, Lane
+from igp2_sumo.planlibrary.paths import flows_freely
 
 PREDICTED = "predicted"
 CONSERVATIVE = "conservative"
@@ -50,15 +51,6 @@ def _sample(lanes, spacing: float = 0.5, head: float | None = None) -> np.ndarra
     return np.vstack(pts) if pts else np.zeros((0, 2))
 
 
-def _flows_freely(connection: Connection) -> bool:
-    """Whether vehicles drive through this connection without stopping for anyone: a priority
-    link that yields to no other link and has no traffic light."""
-    if connection.tls_id is not None or not connection.state.has_priority:
-        return False
-    junction = connection.junction
-    return junction is None or not junction.prohibitors(connection)
-
-
 def _upstream(lane: Lane, distance: float) -> list[Lane]:
     """The lane and the lanes whose traffic flows into it without yielding, up to `distance` [m]
     back. Upstream junctions are crossed only along connections that flow freely: a vehicle
@@ -73,7 +65,7 @@ def _upstream(lane: Lane, distance: float) -> list[Lane]:
             continue
         for link in current.predecessors:
             prev = link.lane
-            if not prev.is_internal and link.connection is not None and not _flows_freely(link.connection):
+            if not prev.is_internal and link.connection is not None and not flows_freely(link.connection):
                 continue
             if prev.id not in seen:
                 seen[prev.id] = prev
@@ -137,7 +129,7 @@ def _build_conflict_zone(connection: Connection, params: GiveWayParams) -> Confl
             if lane.id not in priority_ids:
                 priority_ids.add(lane.id)
                 priority_pts.append(lane.centre.resampled(1.0))
-        if _flows_freely(other):
+        if flows_freely(other):
             free_pts.extend(lane.centre.resampled(1.0) for lane in upstream if not lane.is_internal)
     if prohibitors and not zone_mask.any():
         zone_mask[: max(1, len(ours) // 2)] = True   # foes per SUMO but no geometric overlap found
@@ -159,6 +151,14 @@ def _build_conflict_zone(connection: Connection, params: GiveWayParams) -> Confl
 def signal_blocks(signal: str | None) -> bool:
     """Whether a traffic-light link state forbids entering (red, yellow, red-yellow, off-stop)."""
     return signal is not None and signal in "ryus"
+
+
+def _near_points(tree: cKDTree | None, xy: np.ndarray, radius: float) -> np.ndarray:
+    """Per position (M, 2) [m]: whether a point of `tree` is within `radius` [m] (None: no points)."""
+    if tree is None:
+        return np.zeros(len(xy), dtype=bool)
+    d, _ = tree.query(xy, distance_upper_bound=radius)
+    return np.isfinite(d)
 
 
 class GiveWayMonitor:
@@ -217,21 +217,11 @@ class GiveWayMonitor:
         priority road) has not passed and still counts, as do vehicles in the zone or on a foe
         link's internal lanes (inside the junction, not yet past our path)."""
         zone, params = self.zone, self.params
-        in_zone = np.zeros(len(xy), dtype=bool)
-        if zone.zone_tree is not None:
-            dz, _ = zone.zone_tree.query(xy, distance_upper_bound=params.zone_radius)
-            in_zone = np.isfinite(dz)
-        dp, _ = zone.priority_tree.query(xy, distance_upper_bound=params.lane_radius)
-        on_priority = np.isfinite(dp)
+        in_zone = _near_points(zone.zone_tree, xy, params.zone_radius)
+        on_priority = _near_points(zone.priority_tree, xy, params.lane_radius)
         if self.policy == CONSERVATIVE:
-            inside = np.zeros(len(xy), dtype=bool)
-            if zone.junction_tree is not None:
-                dj, _ = zone.junction_tree.query(xy, distance_upper_bound=params.lane_radius)
-                inside = np.isfinite(dj)
-            free = np.zeros(len(xy), dtype=bool)
-            if zone.free_tree is not None:
-                df, _ = zone.free_tree.query(xy, distance_upper_bound=params.lane_radius)
-                free = np.isfinite(df)
+            inside = _near_points(zone.junction_tree, xy, params.lane_radius)
+            free = _near_points(zone.free_tree, xy, params.lane_radius)
             on_priority &= inside | free | (speed >= params.standing_speed)
         return in_zone, on_priority | in_zone
 

@@ -173,14 +173,19 @@ def continuation(lane: Lane):
     return straight[0] if len(straight) == 1 else None
 
 
-def free_to_pass(link) -> bool:
-    """A link a lane-follow may drive through: inside a junction, or a priority link with no
-    connection it must yield to and no traffic light."""
-    connection = link.connection
+def flows_freely(connection) -> bool:
+    """Whether vehicles drive through this connection without stopping for anyone: a priority
+    link that yields to no other link and has no traffic light."""
     if connection.tls_id is not None or not connection.state.has_priority:
         return False
     junction = connection.junction
     return junction is None or not junction.prohibitors(connection)
+
+
+def free_to_pass(link) -> bool:
+    """A lane link a lane-follow may drive through from a normal lane: its connection flows
+    freely (`flows_freely`)."""
+    return flows_freely(link.connection)
 
 
 def follow_lanes(start: Lane, max_length: float) -> list[Lane]:
