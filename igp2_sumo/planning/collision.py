@@ -55,10 +55,11 @@ def ego_collision(traj: Trajectory, context: DrivingContext, dt: float, idm: IDM
     """The id of the first vehicle the ego collides with along `traj` (time step `dt` [s]) and is
     to blame for, or None.
 
-    A vehicle that was following the ego in its lane when the segment began and runs into
-    it from behind is not counted: predictions do not react to the ego, but a follower
-    keeps its distance (SUMO's car-following does, so do people). Counting it would make
-    every action that slows down (yielding, stopping) look like a collision."""
+    Predictions do not react to the ego, so two kinds of overlap are not counted: a follower
+    running into it from behind with room to keep its distance (`_rear_ended_by_follower`;
+    SUMO's car-following does, so do people; counting it would make every action that slows
+    down look like a collision), and a vehicle that must give way to the ego at a junction
+    (`_gives_way_to_ego`). `idm` gives the follower's comfortable braking and gap."""
     others = context.others
     if others is None or others.count == 0 or len(traj) < 2:
         return None
