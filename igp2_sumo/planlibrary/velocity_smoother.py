@@ -37,6 +37,7 @@ import numpy as np
 from scipy.linalg import solveh_banded
 
 from igp2_sumo.core.trajectory import Trajectory
+from igp2_sumo.map.geometry import time_derivative
 
 __all__ = ["SmootherParams", "SmoothingResult", "VelocitySmoother", "feasible_profile",
            "profile_times"]
@@ -50,9 +51,8 @@ _FAR = 1.0e6  # [m] position of the padding knots beyond the known targets
 class SmootherParams:
     """Velocity smoother settings; defaults are the paper's lambda and our vehicle limits.
 
-    dt 0.25 s (not 0.1 s) makes the NLP 2.5x smaller (~1.8x faster); with lambda scaled to the
-    step, the benchmark trajectory differs from a dt=0.1 s solve by 0.07 m/s and 4 ms of arrival
-    time. Abrupt target steps are coarser (see benchmarks/README.md); use dt=0.1 for those.
+    dt 0.25 s (not 0.1 s) makes the NLP 2.5 times smaller, with lambda scaled to the step; abrupt
+    target steps come out coarser, use dt=0.1 for those (figures: benchmarks/README.md).
     """
 
     lambda_acc: float = 10.0        #: weight of the squared speed changes per lambda_dt step (paper: 10)
@@ -291,18 +291,6 @@ def _simplify(ks: np.ndarray, kv: np.ndarray, tol: float) -> tuple[np.ndarray, n
     return ks[idx], kv[idx]
 
 
-def _time_derivative(values: np.ndarray, times: np.ndarray) -> np.ndarray:
-    """d values / d t by finite differences; steps with no time (stops, duplicates) count as 0."""
-    if len(values) < 2:
-        return np.zeros(len(values))
-    dt = np.diff(times)
-    seg = np.where(dt > 1e-9, np.diff(values) / np.where(dt > 1e-9, dt, 1.0), 0.0)
-    out = np.empty(len(values))
-    out[0], out[-1] = seg[0], seg[-1]
-    out[1:-1] = 0.5 * (seg[:-1] + seg[1:])
-    return out
-
-
 @dataclass
 class _Segment:
     """A moving part of the path: kappa's knots [m] (increasing) and values [m/s] with rounding."""
@@ -324,7 +312,7 @@ class _Segment:
             return np.full(np.shape(x), self.values[0])
         return _kappa_np(x, self.knots, self.values, self.eps, self.a, self.b)
 
-    def pl(self, x) -> np.ndarray:
+    def kappa_linear(self, x) -> np.ndarray:
         """kappa itself (piecewise linear) [m/s] at x [m]."""
         return np.interp(x, self.knots, self.values)
 
@@ -389,7 +377,7 @@ class VelocitySmoother:
         speed[lo:] = res.speeds[lo - anchor:]
         t[lo:] = res.times[lo - anchor:]
         acc = np.array(trajectory.acceleration, dtype=float)
-        new_acc = _time_derivative(speed, t)
+        new_acc = time_derivative(speed, t)
         acc[from_index:] = new_acc[from_index:]
         out = Trajectory(t=t, x=trajectory.x, y=trajectory.y, heading=trajectory.heading,
                          speed=speed, acceleration=acc, dims=trajectory.dims)
@@ -531,8 +519,8 @@ class VelocitySmoother:
             q = s[a:b + 1]
             # between solution points the interpolated speed could cut above a V-shaped kappa:
             # keep it at kappa there (plus any braking-ramp excess of the solution)
-            excess = np.maximum(vi - seg.pl(xi), 0.0)
-            limit = seg.pl(q[1:]) + np.interp(q[1:], xi, excess)
+            excess = np.maximum(vi - seg.kappa_linear(xi), 0.0)
+            limit = seg.kappa_linear(q[1:]) + np.interp(q[1:], xi, excess)
             speeds[a + 1:b + 1] = np.minimum(np.interp(q[1:], xi, vi), limit)
             times[a + 1:b + 1] = np.interp(q[1:], xi, ti)
             if ends_in_stop:
@@ -632,7 +620,7 @@ class VelocitySmoother:
         # explicit Euler brakes from u to w over (u^2 - w^2)/(2a) + (u - w) dt/2: the continuous
         # profile of the speeds shifted by a dt/2 brakes early enough for the discrete dynamics
         h = 0.5 * p.a_max * p.dt
-        fp = feasible_profile(pts, seg.pl(pts) + h, v + h, p.a_max, p.v_max + h) - h
+        fp = feasible_profile(pts, seg.kappa_linear(pts) + h, v + h, p.a_max, p.v_max + h) - h
         fp = np.maximum(fp, 0.0)
         return pts, fp, profile_times(pts, fp, min_speed=1e-6)
 
@@ -671,7 +659,7 @@ class VelocitySmoother:
         cnt = i1 - i0
         grid = np.zeros((5, m))
         gx, gv = grid[0], grid[1]
-        gx[0], gv[0] = x, float(seg.pl(x))
+        gx[0], gv[0] = x, float(seg.kappa_linear(x))
         gx[1:1 + cnt] = ks[i0:i1]
         gv[1:1 + cnt] = seg.values[i0:i1]
         if cnt > 0 and gx[1] - gx[0] < 1e-9:  # the window starts on a knot
