@@ -11,6 +11,7 @@ from igp2_sumo.core.goals import PointGoal
 from igp2_sumo.core.observation import ManeuverKind
 from igp2_sumo.core.state import AgentState
 from igp2_sumo.core.trajectory import Trajectory
+from igp2_sumo.map.geometry import wrap_angle_from_minus_pi
 from igp2_sumo.planlibrary.maneuvers import DrivingContext
 from igp2_sumo.planlibrary.velocity_smoother import SmootherParams, VelocitySmoother
 from igp2_sumo.recognition.astar import AStarParams, astar_search
@@ -32,7 +33,7 @@ def _retime(traj: Trajectory, t0: float, t1: float) -> Trajectory:
 def _interpolate(a: AgentState, b: AgentState, dt: float = 0.1) -> Trajectory:
     n = max(2, int(math.ceil((b.time - a.time) / dt)) + 1)
     w = np.linspace(0.0, 1.0, n)
-    dh = (b.heading - a.heading + math.pi) % (2 * math.pi) - math.pi
+    dh = wrap_angle_from_minus_pi(b.heading - a.heading)
     return Trajectory(a.time + w * (b.time - a.time), a.x + w * (b.x - a.x), a.y + w * (b.y - a.y),
                       a.heading + w * dh, a.speed + w * (b.speed - a.speed), np.full(n, (b.speed - a.speed)
                                                                               / max(b.time - a.time, 1e-6)),

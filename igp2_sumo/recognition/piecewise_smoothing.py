@@ -10,6 +10,7 @@ import math
 import numpy as np
 
 from igp2_sumo.core.trajectory import Trajectory
+from igp2_sumo.map.geometry import time_derivative
 from igp2_sumo.planlibrary.velocity_smoother import SmootherParams, VelocitySmoother
 from igp2_sumo.recognition.clock import ActivityClock
 from igp2_sumo.recognition.lru import LRU
@@ -337,7 +338,7 @@ def reanchor(new: Trajectory, previous: Trajectory, smoothed: Trajectory, decay:
     if np.any(np.diff(t) < -1e-9):
         return None
     speed = np.concatenate([v[:join], smoothed.speed[k:]])
-    head_acc = _time_derivative(v[:join + 1], t_head)[:join]
+    head_acc = time_derivative(v[:join + 1], t_head)[:join]
     head_acc[0] = new.acceleration[0]
     acc = np.concatenate([head_acc, smoothed.acceleration[k:]])
     x = np.concatenate([new.x[:join], smoothed.x[k:]])
@@ -350,18 +351,6 @@ def reanchor(new: Trajectory, previous: Trajectory, smoothed: Trajectory, decay:
     open_loop = Trajectory(t_open, x, y, heading, np.concatenate([new.speed[:join], previous.speed[k:]]),
                            np.concatenate([new.acceleration[:join], previous.acceleration[k:]]), new.dims)
     return out, open_loop
-
-
-def _time_derivative(values: np.ndarray, times: np.ndarray) -> np.ndarray:
-    out = np.zeros_like(values)
-    if len(values) < 2:
-        return out
-    dt = np.diff(times)
-    seg = np.where(dt > 1e-9, np.diff(values) / np.where(dt > 1e-9, dt, 1.0), 0.0)
-    out[0], out[-1] = seg[0], seg[-1]
-    if len(values) > 2:
-        out[1:-1] = 0.5 * (seg[:-1] + seg[1:])
-    return out
 
 
 __all__ = ["PiecewiseSmoother", "reanchor", "smooth_from", "smoothing_decay"]
