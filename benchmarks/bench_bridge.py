@@ -18,14 +18,14 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import statistics
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+from code_trees import ROOT, code_trees, tree_env
+
 RATIO_TARGET = 1.0
 
 
@@ -40,20 +40,12 @@ def child(config: str, out: Path, max_time: float | None) -> None:
 
 def run_once(code_root: Path, config: str, out: Path, max_time: float | None) -> dict:
     """Run `child` in a subprocess, with `code_root`'s package first on the path."""
-    env = dict(os.environ)
-    env["PYTHONPATH"] = str(code_root) + os.pathsep + env.get("PYTHONPATH", "")
+    env = tree_env(code_root)
     args = [sys.executable, __file__, "--child", config, str(out)] + (["--max-time", str(max_time)] if max_time else [])
     result = subprocess.run(args, env=env, capture_output=True, text=True, cwd=ROOT)
     if result.returncode != 0:
         raise SystemExit(f"{config}: the run failed ({code_root}):\n{result.stderr[-2000:]}")
     return json.loads(result.stdout.strip().splitlines()[-1])
-
-
-def export(rev: str, into: Path) -> Path:
-    """The package of revision `rev` extracted into `into` (importable with PYTHONPATH)."""
-    archive = subprocess.run(["git", "archive", rev, "igp2_sumo"], cwd=ROOT, capture_output=True, check=True)
-    subprocess.run(["tar", "-x", "-C", str(into)], input=archive.stdout, check=True)
-    return into
 
 
 def main() -> None:
@@ -70,13 +62,7 @@ def main() -> None:
         return
     with tempfile.TemporaryDirectory(prefix="bench-bridge-") as tmp:
         tmp = Path(tmp)
-        trees = {"this tree": ROOT}
-        if args.baseline and Path(args.baseline).is_dir():
-            trees = {args.baseline: Path(args.baseline).resolve(), **trees}
-        elif args.baseline:
-            base = tmp / "baseline"
-            base.mkdir()
-            trees = {f"@{args.baseline[:8]}": export(args.baseline, base), **trees}
+        trees = code_trees(args.baseline, tmp)
         print(f"bridge and SUMO time per step [us], medians of {args.repeat} runs each (igp2, seed 0); "
               f"target bridge/SUMO <= {RATIO_TARGET:g}")
         print(f"{'run':18} {'code':12} {'bridge':>7} {'SUMO':>7} {'br/SU':>6} {'min':>6} {'max':>6}  steps.csv")

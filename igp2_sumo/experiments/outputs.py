@@ -8,6 +8,7 @@ so identical runs write identical files.
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
 import time
@@ -53,11 +54,6 @@ class CsvTable:
         self._writer.writerow([row.get(c, "") for c in self.columns])
         self.rows += 1
 
-    def write_values(self, values: list) -> None:
-        """One row given as its values in column order (no dict per row)."""
-        self._writer.writerow(values)
-        self.rows += 1
-
     def write_line(self, line: str) -> None:
         """One row already formatted as csv.writer would (fields, commas, "\\r\\n")."""
         self._handle.write(line)
@@ -68,40 +64,30 @@ class CsvTable:
             self._handle.close()
 
 
-def step_values(time_s: float, state, macro_action: str, maneuver: str, sumo_sample) -> list[str]:
-    """One steps.csv row in STEP_COLUMNS order: the commanded ego centre and SUMO's view of the ego.
-
-    Written every step, so it builds the list directly (no dict, no arrays); the text is the
-    same as step_row's.
-    """
+def step_values(time_s: float, state, macro_action: str, maneuver: str, sumo_sample) -> tuple:
+    """One steps.csv row's values in STEP_COLUMNS order: the commanded ego centre [m, rad, m/s,
+    m/s^2] and SUMO's view of the ego (front bumper, the centre derived from it, their distance
+    to the commanded centre [m], its lane); None for the SUMO columns when there is no sample."""
     position = state.position
-    px, py = position[0], position[1]
-    row = [_num(time_s, 3), _num(float(px)), _num(float(py)), _num(state.heading), _num(state.speed),
-           _num(state.acceleration), macro_action, maneuver]
+    px, py = float(position[0]), float(position[1])
+    ego = (time_s, px, py, state.heading, state.speed, state.acceleration, macro_action, maneuver)
     if sumo_sample is None:
-        row += ["", "", "", "", "", ""]
-        return row
+        return ego + (None, None, None, None, None, None)
     fx, fy = sumo_sample.front
     heading = sumo_sample.heading
     half = 0.5 * sumo_sample.length
     cx = float(fx) - half * math.cos(heading)     # = centre_from_front(front, heading, length)
     cy = float(fy) - half * math.sin(heading)
-    row += [_num(fx), _num(fy), _num(cx), _num(cy), _num(float(np.hypot(cx - px, cy - py))), sumo_sample.lane_id]
-    return row
+    return ego + (fx, fy, cx, cy, float(np.hypot(cx - px, cy - py)), sumo_sample.lane_id)
 
 
-def step_row(time_s: float, state, macro_action: str, maneuver: str, sumo_sample) -> dict:
-    """One steps.csv row as a dict (column -> text); without the SUMO columns when there is no sample."""
-    values = step_values(time_s, state, macro_action, maneuver, sumo_sample)
-    columns = STEP_COLUMNS if sumo_sample is not None else STEP_COLUMNS[:8]
-    return dict(zip(columns, values))
-
-
-#: A steps.csv line with a SUMO sample, for write_step's fast path (csv.writer's excel dialect).
+#: A steps.csv line of finite numbers and plain texts (csv.writer's excel dialect), in one format operation.
 _STEP_LINE = "%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%s,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%s\r\n"
 #: Characters that make csv.writer quote a field.
 _QUOTED = (",", '"', "\r", "\n")
 _plain_texts: set = set()
+_line_buffer = io.StringIO()
+_line_writer = csv.writer(_line_buffer)
 
 
 def _plain(text) -> bool:
@@ -115,31 +101,26 @@ def _plain(text) -> bool:
     return True
 
 
-def write_step(table: CsvTable, time_s: float, state, macro_action: str, maneuver: str, sumo_sample) -> None:
-    """Write one steps.csv row: the text of step_values, formatted with one format operation.
+def step_line(values: tuple) -> str:
+    """The steps.csv line of step_values' tuple: numbers with 6 decimals (the time with 3), a
+    non-finite number or a missing SUMO value as an empty field, texts quoted as csv.writer does.
 
-    The fast path covers finite numbers and field texts without commas, quotes or line breaks
-    (every row in practice); anything else goes through csv.writer as before.
+    Every step writes one, so rows of finite numbers and plain texts (every row in practice)
+    take one format operation; the rest go through csv.writer with the same text.
     """
-    if sumo_sample is not None:
-        try:
-            position = state.position
-            px, py = position[0], position[1]
-            fx, fy = sumo_sample.front
-            heading = sumo_sample.heading
-            half = 0.5 * sumo_sample.length
-            cx = float(fx) - half * math.cos(heading)
-            cy = float(fy) - half * math.sin(heading)
-            values = (time_s, float(px), float(py), state.heading, state.speed, state.acceleration,
-                      fx, fy, cx, cy, float(np.hypot(cx - px, cy - py)))
-            lane = sumo_sample.lane_id
-            # (a non-finite value makes the sum non-finite: _num writes those as "")
-            if math.isfinite(sum(values)) and _plain(macro_action) and _plain(maneuver) and _plain(lane):
-                table.write_line(_STEP_LINE % (*values[:6], macro_action, maneuver, *values[6:], lane))
-                return
-        except (TypeError, ValueError):
-            pass
-    table.write_values(step_values(time_s, state, macro_action, maneuver, sumo_sample))
+    try:
+        # (a non-finite value makes the sum non-finite; a missing one raises TypeError)
+        if (math.isfinite(sum(values[:6]) + sum(values[8:13])) and _plain(values[6]) and _plain(values[7])
+                and _plain(values[13])):
+            return _STEP_LINE % values
+    except (TypeError, ValueError):
+        pass
+    fields = [_num(values[0], 3), *(_num(v) for v in values[1:6]), values[6], values[7],
+              *(_num(v) for v in values[8:13]), values[13] if values[13] is not None else ""]
+    _line_buffer.seek(0)
+    _line_buffer.truncate()
+    _line_writer.writerow(fields)
+    return _line_buffer.getvalue()
 
 
 class StepTable(CsvTable):
@@ -165,8 +146,8 @@ class StepTable(CsvTable):
 
     def flush(self) -> None:
         pending, self._pending = self._pending, []
-        for values in pending:
-            write_step(self, *values)
+        for row in pending:
+            self.write_line(step_line(step_values(*row)))
 
     def close(self) -> None:
         if not self._handle.closed:

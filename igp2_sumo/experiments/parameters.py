@@ -38,6 +38,7 @@ class BridgeParams:
     instance_offset: float = 10.0            # [m] random instances: departPos offset in [-x, +x]
     instance_speed: tuple[float, float] = (5.0, 10.0)   # [m/s] random instances: departSpeed range
     rolling_goal: bool = False               # towns: goal = farthest route point in view; off the route fails
+    sumo_vtype: str = ""                     # --planner sumo: the ego's vType for SUMO's driver ("": its own)
 
 
 @dataclass(frozen=True)

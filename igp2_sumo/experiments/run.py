@@ -1,11 +1,12 @@
-"""One episode: the ego agent drives in SUMO until it reaches its goal or the run ends otherwise.
+"""One run: load the map and scenario, start SUMO, drive the ego's episode, write the outputs.
 
-`run_episode` loads the map and scenario, starts SUMO, waits for the ego's insertion, creates
-the agent with `agent_factory(planner, road_map, ego_state, goal, params, seed)` and then,
-every step: scenario events, Frame, `agent.step(frame, dt)`, ego command, `simulationStep`,
-end checks (goal, collision, off road, stuck, time limit). Bad input raises RunInputError
-(one line); anything that goes wrong once the run has started ends it with outcome "error",
-and summary.json is written in every case where the output folder exists.
+`run_episode` checks the inputs, starts SUMO and hands the step loop to `sumo.episode.Episode`:
+it waits for the ego's insertion, the agent is created with
+`agent_factory(planner, road_map, ego_state, goal, params, seed)` (or, for the `sumo` planner,
+the ego stays with SUMO's own driver), and the episode runs until its end checks decide the
+outcome (goal, collision, off road, stuck, time limit). Bad input raises RunInputError (one
+line); anything that goes wrong once the run has started ends it with outcome "error", and
+summary.json is written in every case where the output folder exists.
 
 An ego that leaves the simulation before the run ends (SUMO let it arrive at the end of its
 SUMO route, or it was removed through SUMO's API by a run hook or a `remove` scenario event)
@@ -19,7 +20,6 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import logging
-import math
 import sys
 import time
 import traceback
@@ -35,15 +35,16 @@ from igp2_sumo.experiments.rolling_goal import RollingGoal
 from igp2_sumo.experiments.run_hooks import RunContext, RunHooks, default_hooks
 from igp2_sumo.map import MapLoadError, RoadMap
 from igp2_sumo.map.sumo_config import config_instructions, read_sumocfg
-from igp2_sumo.sumo.ego_control import EgoController
+from igp2_sumo.planning.predictors import RUN_PLANNERS, SUMO_DRIVER
 from igp2_sumo.sumo.ego_ring_traffic import EgoRingTraffic, traffic_settings_for_config
-from igp2_sumo.sumo.observer import Observer
+from igp2_sumo.sumo.episode import EndRules, Episode, EpisodeError, EpisodeRecord
 from igp2_sumo.sumo.scenario import ScenarioError, load_scenario, write_instance
 from igp2_sumo.sumo.session import InputFileError, SessionOptions, SumoError, SumoSession, check_inputs
 
 log = logging.getLogger(__name__)
 
-PLANNERS = ("igp2", "igp2-map", "cvel", "cvel-avg", "cons", "sh-cvel")
+#: The planners a run accepts (the planner registry, igp2_sumo.planning.predictors).
+PLANNERS = RUN_PLANNERS
 OUTCOMES = ("reached", "collision", "off_route", "stuck", "timeout", "error")
 #: Time limit [s] when neither --max-time nor the config's end gives one.
 DEFAULT_MAX_TIME = 120.0
@@ -132,79 +133,7 @@ def _one_line(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
 
 
-class _GoalEdges:
-    """Which edge a goal point lies on (for is_true_goal), cached per point."""
-
-    def __init__(self, road_map: RoadMap):
-        self.road_map = road_map
-        self._cache: dict[tuple, str | None] = {}
-
-    def __call__(self, belief) -> str | None:
-        if getattr(belief, "edge_id", None):
-            return belief.edge_id
-        key = (round(belief.x, 2), round(belief.y, 2))
-        if key not in self._cache:
-            lane = self.road_map.best_lane_at((belief.x, belief.y))
-            edge = None
-            if lane is not None:
-                if lane.is_internal and lane.connection is not None:
-                    lane = lane.connection.to_lane
-                edge = lane.edge_id
-            self._cache[key] = edge
-        return self._cache[key]
-
-
-class _RouteCache:
-    """Each vehicle's remaining SUMO route, remembered after it leaves the simulation."""
-
-    def __init__(self, sim, exceptions):
-        self.sim = sim
-        self.exceptions = exceptions
-        self._last: dict[str, tuple[str, ...]] = {}
-
-    def remaining(self, vehicle_id: str) -> tuple[str, ...]:
-        try:
-            route = self.sim.vehicle.getRoute(vehicle_id)
-            index = max(self.sim.vehicle.getRouteIndex(vehicle_id), 0)
-            self._last[vehicle_id] = tuple(route[index:])
-        except self.exceptions:
-            pass
-        return self._last.get(vehicle_id, ())
-
-
-def _collisions_with(sim, ego_id: str, time_s: float) -> list[dict]:
-    found = []
-    for c in sim.simulation.getCollisions():
-        if ego_id in (c.collider, c.victim):
-            found.append({"time": time_s, "collider": c.collider, "victim": c.victim, "type": c.type,
-                          "lane": c.lane, "collider_speed": c.colliderSpeed, "victim_speed": c.victimSpeed})
-    return found
-
-
 # -- the episode ----------------------------------------------------------------------------
-@dataclass
-class _Progress:
-    outcome: str | None = None
-    reason: str | None = None
-    steps: int = 0
-    depart_time: float | None = None
-    end_time: float | None = None
-    collisions: list = field(default_factory=list)
-    planning_times: list = field(default_factory=list)
-    t_sumo: float = 0.0
-    t_agent: float = 0.0
-    t_loop: float = 0.0
-    loop_sim_time: float = 0.0
-    route_updates: list = field(default_factory=list)
-    events_fired: list = field(default_factory=list)
-    sumo_version: str = ""
-    route: dict | None = None          # rolling-goal runs: the ego's route, its length, completion
-
-    def end(self, outcome: str, reason: str | None = None) -> None:
-        if self.outcome is None:
-            self.outcome, self.reason = outcome, reason
-
-
 def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int | None = None,
                 out_dir=None, max_time: float | None = None, overrides: Mapping[str, str] | None = None,
                 agent_factory: AgentFactory | None = None, gui: bool = False, hooks=None,
@@ -261,7 +190,7 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
                              fcd_output=out / "fcd.xml", tripinfo_output=out / "tripinfo.xml",
                              log_file=out / "sumo.log", gui=gui)
     session = SumoSession(config, options)
-    progress = _Progress()
+    progress = EpisodeRecord()
     steps_csv = StepTable(out / "steps.csv", STEP_COLUMNS)
     goals_csv = GoalTable(out / "goals.csv", GOAL_COLUMNS)
     start_error: RunInputError | None = None
@@ -272,8 +201,12 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
             start_error = RunInputError(str(exc))
             progress.end("error", str(exc))
         else:
-            _drive(session, road_map, scenario, params, factory, planner, seed, events, end_of_run,
-                   steps_csv, goals_csv, progress, run_hooks, out)
+            rules = EndRules(end_of_run, bridge.off_road_margin, bridge.off_road_time, bridge.stuck_speed,
+                             bridge.stuck_time)
+            episode = Episode(session, road_map, scenario, rules, bridge.observation_radius, params.truth, events)
+            progress = episode.record
+            _drive(session, road_map, scenario, params, factory, planner, seed, episode, steps_csv, goals_csv,
+                   run_hooks, out)
     except KeyboardInterrupt:
         progress.end("error", "interrupted")
         raise
@@ -310,169 +243,31 @@ def _load_events(config_path: Path):
 
 
 def _drive(session: SumoSession, road_map: RoadMap, scenario, params: RunParameters, factory: AgentFactory,
-           planner: str, seed: int, events, end_of_run: float, steps_csv: StepTable, goals_csv: GoalTable,
-           progress: _Progress, hooks: RunHooks | None = None, out: Path | None = None) -> None:
-    sim = session.sim
-    hooks = hooks if hooks is not None else RunHooks()
-    progress.sumo_version = session.version()
+           planner: str, seed: int, episode: Episode, steps_csv: StepTable, goals_csv: GoalTable,
+           hooks: RunHooks, out: Path) -> None:
+    """Insert the ego, create the agent (or release the ego to SUMO), start the hooks and run the episode."""
     bridge = params.bridge
-    dt = session.step_length
-    ego_id = scenario.ego_id
-    goal = scenario.goal
-    controller = EgoController(sim, road_map, ego_id, session.exceptions)
-    progress.route_updates = controller.route_updates
-
-    # The ego enters when SUMO inserts it (its depart time, or later if the lane is blocked).
-    while not controller.inserted():
-        if session.state_time() >= end_of_run - 1e-9:
-            progress.end("error", f"the ego {ego_id!r} was not inserted by t={session.state_time():.1f} s")
-            return
-        session.step()
-        if events is not None:
-            progress.events_fired.extend(events.step(sim))
-    now = session.state_time()
-    progress.depart_time = progress.end_time = now
-    controller.take_control()
-    observer = Observer(sim, road_map, ego_id, bridge.observation_radius, params.truth, dt)
-    observer.subscribe()
-    observer.read()
-    ego_state = controller.initial_state(now)
-    agent = factory(planner, road_map, ego_state, goal, params, seed)
-    hooks.on_start(RunContext(out, session.config.path, planner, seed, road_map, scenario, params, session, sim,
-                              ego_id, goal, dt, agent))
-
+    released = planner == SUMO_DRIVER
+    ego_state = episode.insert_ego(release=released, vtype=bridge.sumo_vtype)
+    if ego_state is None:
+        return
+    ego_id, goal = scenario.ego_id, scenario.goal
+    agent = None if released else factory(planner, road_map, ego_state, goal, params, seed)
+    hooks.on_start(RunContext(out, session.config.path, planner, seed, road_map, scenario, params, session,
+                              session.sim, ego_id, goal, session.step_length, agent))
     traffic = _ego_ring_traffic(session.config.path, road_map, seed, scenario.instance)
     if traffic is not None:
-        traffic.prepare(sim)
+        traffic.prepare(session.sim)
     rolling = None
     if bridge.rolling_goal:
         route = scenario.vehicles[ego_id].route_edges
         rolling = RollingGoal(road_map, list(route), goal, bridge.observation_radius)
-        progress.route = {"edges": list(route), "length_m": rolling.length}
-    goal_edges = _GoalEdges(road_map)
-    routes = _RouteCache(sim, session.exceptions)
-    off_road_since: float | None = None
-    standing_since: float | None = None
-    step_hooks = any(callable(getattr(h, "on_step", None)) for h in hooks.hooks)
-    goal_near = _goal_nearness(goal)
-    reads_truth = getattr(agent, "reads_true_maneuvers", None)
-    loop_start = time.perf_counter()
-    sim_start = now
-    try:
-        while True:
-            frame = observer.frame(now, ego_state, reads_truth(now) if reads_truth is not None else True)
-            if rolling is not None:
-                _set_goal(agent, rolling.update(ego_state))
-            t0 = time.perf_counter()
-            cmd = agent.step(frame, dt)
-            progress.t_agent += time.perf_counter() - t0
-            if cmd.report is not None:
-                progress.planning_times.append(float(cmd.report.planning_time))
-                _write_goals(goals_csv, cmd.report, now, routes, goal_edges)
-                hooks.on_plan(now, frame, cmd.report)
-            if cmd.stuck_reason:
-                progress.end("stuck", f"agent: {cmd.stuck_reason}")
-                return
-            try:
-                observer.move_to(*controller.command(cmd, now))
-                t0 = time.perf_counter()
-                session.step()
-            except (SumoError, *session.exceptions):
-                if controller.inserted():
-                    raise
-                # removed between steps: SUMO then refuses the ego's next command (or step)
-                progress.end("error", _ego_left(ego_id, now, "it was removed through SUMO's API (a run hook or a "
-                                                            "scenario event) before the next step"))
-                return
-            progress.t_sumo += time.perf_counter() - t0
-            progress.steps += 1
-            now = session.state_time()
-            progress.end_time = now
-            if events is not None:
-                progress.events_fired.extend(events.step(sim))
-            if traffic is not None:
-                traffic.step(sim, ego_id, now)
-            ego_state = cmd.state if abs(cmd.state.time - now) < 1e-9 else cmd.state.replace(time=now)
-            present = observer.read()
-            steps_csv.add(now, ego_state, cmd.macro_action, cmd.maneuver, observer.ego_sample)
-            if step_hooks:
-                hooks.on_step(now, cmd)
-            if not present:
-                progress.end("error", _ego_left(ego_id, now, "SUMO let it arrive at the end of its SUMO route"
-                                                if observer.ego_arrived else "SUMO removed it"))
-                return
-            collisions = _collisions_with(sim, ego_id, now)
-            if collisions:
-                progress.collisions.extend(collisions)
-                c = collisions[0]
-                other = c["victim"] if c["collider"] == ego_id else c["collider"]
-                progress.end("collision", f"collision with {other} at t={now:.2f} s")
-                return
-            if goal_near(ego_state) and goal.reached(ego_state):
-                if rolling is not None:
-                    progress.route["completed"] = True
-                progress.end("reached")
-                return
-            if rolling is not None:
-                lane = road_map.lanes.get(frame.ego_lane_id or "")
-                if lane is not None and not rolling.on_route(lane.edge_id):
-                    progress.route["completed"] = False
-                    progress.end("off_route", f"the ego left its route onto {lane.edge_id} at t={now:.2f} s "
-                                              f"after {rolling.progress_m:.0f} of {rolling.length:.0f} m")
-                    return
-            # SUMO keeps the ego on a lane while it is within about half a lane width of one, so
-            # the map is only asked when SUMO has taken the ego off the network
-            sumo_lane = observer.ego_sample.lane_id if observer.ego_sample is not None else ""
-            if not sumo_lane and not road_map.on_road(ego_state.position, bridge.off_road_margin):
-                off_road_since = now if off_road_since is None else off_road_since
-                if now - off_road_since >= bridge.off_road_time - 1e-9:
-                    progress.end("off_route", f"the ego left the road at t={off_road_since:.2f} s "
-                                              f"({ego_state.x:.1f}, {ego_state.y:.1f})")
-                    return
-            else:
-                off_road_since = None
-            if ego_state.speed < bridge.stuck_speed:
-                standing_since = now if standing_since is None else standing_since
-                if now - standing_since >= bridge.stuck_time - 1e-9:
-                    progress.end("stuck", f"the ego stood still for {bridge.stuck_time:g} s "
-                                          f"from t={standing_since:.1f} s")
-                    return
-            else:
-                standing_since = None
-            if now >= end_of_run - 1e-9:
-                progress.end("timeout", f"time limit reached at t={now:.1f} s")
-                return
-    finally:
-        progress.t_loop = time.perf_counter() - loop_start
-        progress.loop_sim_time = now - sim_start
-
-
-def _ego_left(ego_id: str, now: float, how: str) -> str:
-    """The failure reason of a run whose ego left the simulation at `now` [s] before the end."""
-    return f"the ego {ego_id!r} left the simulation at t={now:.2f} s: {how}"
-
-
-def _goal_nearness(goal) -> Callable[[Any], bool]:
-    """A cheap test that is False only while a state surely cannot have reached `goal`: for point
-    and box goals, its centre is more than the goal's reach (+1 m) from the goal point. Saves the
-    numpy work of goal.reached on every step; any other goal is always asked."""
-    from igp2_sumo.core.goals import BoxGoal, PointGoal
-
-    if type(goal) is PointGoal:
-        reach = float(goal.radius)
-    elif type(goal) is BoxGoal:
-        reach = 0.5 * math.hypot(float(goal.length), float(goal.width))
+        episode.record.route = {"edges": list(route), "length_m": rolling.length}
+    on_step = hooks.on_step if any(callable(getattr(h, "on_step", None)) for h in hooks.hooks) else None
+    if released:
+        episode.release(ego_state, steps_csv, traffic, rolling, on_step)
     else:
-        return lambda state: True
-    gx, gy = float(goal.point[0]), float(goal.point[1])
-    limit = (reach + 1.0) ** 2
-
-    def near(state) -> bool:
-        x, y = state.position.tolist()      # Python floats: cheaper arithmetic than numpy scalars
-        dx, dy = x - gx, y - gy
-        return not dx * dx + dy * dy > limit     # NaN: ask the goal
-
-    return near
+        episode.drive(agent, ego_state, steps_csv, goals_csv, traffic, rolling, hooks.on_plan, on_step)
 
 
 def _ego_ring_traffic(config_path: Path, road_map: RoadMap, seed: int, instance: int):
@@ -488,24 +283,7 @@ def _ego_ring_traffic(config_path: Path, road_map: RoadMap, seed: int, instance:
     return EgoRingTraffic(settings, road_map, np.random.default_rng((seed, instance)))
 
 
-def _set_goal(agent, goal) -> None:
-    """Give the agent its current (rolling) goal through `set_goal`, when it has one."""
-    setter = getattr(agent, "set_goal", None)
-    if setter is not None:
-        setter(goal)
-
-
-def _write_goals(table: GoalTable, report, now: float, routes: _RouteCache, goal_edges: _GoalEdges) -> None:
-    for vehicle_id, beliefs in (report.goal_beliefs or {}).items():
-        remaining = routes.remaining(str(vehicle_id))
-        true_edge = remaining[-1] if remaining else ""
-        for belief in beliefs:
-            edge = goal_edges(belief)
-            table.add(now, vehicle_id, belief.name, belief.x, belief.y, belief.probability,
-                      bool(edge is not None and edge in remaining), true_edge, edge or "")
-
-
-def _summarise(config: Path, planner: str, seed: int, scenario, params: RunParameters, progress: _Progress,
+def _summarise(config: Path, planner: str, seed: int, scenario, params: RunParameters, progress: EpisodeRecord,
                out: Path, wall: float, session: SumoSession, limit: float) -> RunSummary:
     outcome = progress.outcome or "error"
     reason = progress.reason if outcome != "reached" else None

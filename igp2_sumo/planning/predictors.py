@@ -27,7 +27,12 @@ from igp2_sumo.map.road_map import RoadMap
 from igp2_sumo.planlibrary.constant_velocity import constant_velocity_prediction
 from igp2_sumo.planlibrary.give_way import PREDICTED
 
+#: The planner registry. PLANNERS: the agents make_ego_agent builds (IGP2 and its baselines).
 PLANNERS = ("igp2", "igp2-map", "cvel", "cvel-avg", "cons", "sh-cvel")
+#: The run's reference driver: no agent, the ego is left to SUMO's own car following and lane changing.
+SUMO_DRIVER = "sumo"
+#: Every planner a run (and a sweep) accepts, in the order reports list them.
+RUN_PLANNERS = (*PLANNERS, SUMO_DRIVER)
 
 
 @dataclass(frozen=True, eq=False)
