@@ -17,9 +17,10 @@ import numpy as np
 import pandas as pd
 
 from igp2_sumo.experiments.results import RESULT_COLUMNS, run_dir_name
+from igp2_sumo.planning.predictors import RUN_PLANNERS
 
 #: Planner order of the tables and figures (the paper's); others follow alphabetically.
-PLANNER_ORDER = ("igp2", "igp2-map", "cvel", "cvel-avg", "cons", "sh-cvel")
+PLANNER_ORDER = RUN_PLANNERS      # the planner registry: IGP2, its baselines, then SUMO's driver
 PLANNER_LABELS = {"igp2": "IGP2", "igp2-map": "IGP2-MAP", "cvel": "CVel", "cvel-avg": "CVel-Avg", "cons": "Cons",
                   "sh-cvel": "SH-CVel"}
 FAILURES = ("off_route", "stuck", "timeout", "error")

@@ -157,6 +157,9 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
     except ParameterError as exc:
         raise RunInputError(str(exc)) from None
     bridge = params.bridge
+    if bridge.sumo_vtype and planner != SUMO_DRIVER:
+        raise RunInputError(f"bridge.sumo_vtype={bridge.sumo_vtype} is the vType of SUMO's driver: it needs "
+                            f"--planner {SUMO_DRIVER} (got --planner {planner})")
     try:
         check_inputs(config)
         road_map = RoadMap.from_sumo(config.net_file)
@@ -205,8 +208,12 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
                              bridge.stuck_time)
             episode = Episode(session, road_map, scenario, rules, bridge.observation_radius, params.truth, events)
             progress = episode.record
-            _drive(session, road_map, scenario, params, factory, planner, seed, episode, steps_csv, goals_csv,
-                   run_hooks, out)
+            try:
+                _drive(session, road_map, scenario, params, factory, planner, seed, episode, steps_csv, goals_csv,
+                       run_hooks, out)
+            except EpisodeError as exc:     # bad input SUMO's own files reveal (an unknown vType)
+                start_error = RunInputError(str(exc))
+                progress.end("error", str(exc))
     except KeyboardInterrupt:
         progress.end("error", "interrupted")
         raise
@@ -258,6 +265,8 @@ def _drive(session: SumoSession, road_map: RoadMap, scenario, params: RunParamet
     traffic = _ego_ring_traffic(session.config.path, road_map, seed, scenario.instance)
     if traffic is not None:
         traffic.prepare(session.sim)
+    if released:
+        _note_sumo_driver(out, episode.record.sumo_driver)
     rolling = None
     if bridge.rolling_goal:
         route = scenario.vehicles[ego_id].route_edges
@@ -268,6 +277,19 @@ def _drive(session: SumoSession, road_map: RoadMap, scenario, params: RunParamet
         episode.release(ego_state, steps_csv, traffic, rolling, on_step)
     else:
         episode.drive(agent, ego_state, steps_csv, goals_csv, traffic, rolling, hooks.on_plan, on_step)
+
+
+def _note_sumo_driver(out: Path, driver: dict | None) -> None:
+    """explanations.md of a `sumo` run (when written) says who drove: there are no planning steps."""
+    from igp2_sumo.experiments.explanations import MD_NAME
+
+    path = out / MD_NAME
+    if path.exists():
+        vtype = (driver or {}).get("vtype", "")
+        with open(path, "a") as handle:
+            handle.write(f"The ego was driven by SUMO's own driver (vType {vtype!r}: SUMO's car following and "
+                         f"lane changing on the ego's SUMO route). Nothing was planned, so there are no planning "
+                         f"steps to explain.\n")
 
 
 def _ego_ring_traffic(config_path: Path, road_map: RoadMap, seed: int, instance: int):
@@ -304,6 +326,7 @@ def _summarise(config: Path, planner: str, seed: int, scenario, params: RunParam
                  "y": float(scenario.goal.point[1]), "radius": float(scenario.goal.radius)},
         "collisions": progress.collisions,
         "route": progress.route,
+        **({"sumo_driver": progress.sumo_driver} if progress.sumo_driver is not None else {}),
         "timing_ms_per_step": {"sumo": 1000.0 * progress.t_sumo / steps,
                                "agent": 1000.0 * progress.t_agent / steps,
                                "bridge": 1000.0 * bridge_time / steps},

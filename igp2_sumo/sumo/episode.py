@@ -60,6 +60,7 @@ class EpisodeRecord:
     events_fired: list = field(default_factory=list)
     sumo_version: str = ""
     route: dict | None = None          # rolling-goal runs: the ego's route, its length, completion
+    sumo_driver: dict | None = None    # released runs: the ego's vType in SUMO
 
     def end(self, outcome: str, reason: str | None = None) -> None:
         """Decide the outcome (the first decision stands)."""
@@ -212,8 +213,10 @@ class Episode:
         record.depart_time = record.end_time = now
         if not release:
             controller.take_control()
-        elif vtype:
-            self._set_vtype(vtype)
+        else:
+            if vtype:
+                self._set_vtype(vtype)
+            record.sumo_driver = {"vtype": self.sim.vehicle.getTypeID(self.ego_id)}
         self.observer = Observer(self.sim, self.road_map, self.ego_id, self.observation_radius, self.truth_params,
                                  self.dt)
         self.observer.subscribe()
