@@ -22,7 +22,7 @@ from igp2_sumo.planning.predictors import RUN_PLANNERS
 #: Planner order of the tables and figures (the paper's); others follow alphabetically.
 PLANNER_ORDER = RUN_PLANNERS      # the planner registry: IGP2, its baselines, then SUMO's driver
 PLANNER_LABELS = {"igp2": "IGP2", "igp2-map": "IGP2-MAP", "cvel": "CVel", "cvel-avg": "CVel-Avg", "cons": "Cons",
-                  "sh-cvel": "SH-CVel"}
+                  "sh-cvel": "SH-CVel", "sumo": "SUMO driver"}
 FAILURES = ("off_route", "stuck", "timeout", "error")
 #: The vehicle whose true-goal probability the goal figure shows (the paper's V1).
 GOAL_VEHICLE = "V1"
