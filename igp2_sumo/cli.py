@@ -46,6 +46,10 @@ def _cmd_run(args) -> int:
             from igp2_sumo.sumo.gui_overlays import GuiOverlays
 
             hooks.append(GuiOverlays(screenshots=args.screenshots))
+        if sys.stderr.isatty():     # a progress line on a terminal only: logs and pipes stay clean
+            from igp2_sumo.experiments.progress_line import ProgressLine
+
+            hooks.append(ProgressLine(sys.stderr))
         summary = run_episode(args.config, planner=args.planner, seed=args.seed, instance=args.instance,
                               out_dir=args.out, max_time=args.max_time, overrides=overrides,
                               agent_factory=factory, gui=gui, hooks=hooks,
@@ -144,7 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
                      help="instead of a config: a random ego route of a few hundred metres on this network, "
                           "with ego-ring traffic and a rolling goal, run like a town instance")
     run.add_argument("--route-seed", type=int, default=0, help="with --net: seed of the random route (default 0)")
-    run.add_argument("--planner", default="igp2", help="igp2 (default), igp2-map, cvel, cvel-avg, cons or sh-cvel")
+    run.add_argument("--planner", default="igp2", help="igp2 (default), igp2-map, cvel, cvel-avg, cons, sh-cvel or sumo (SUMO's own driver)")
     run.add_argument("--seed", type=int, default=0, help="random seed of SUMO and the planner (default 0)")
     run.add_argument("--instance", type=int, default=None,
                      help="random scenario instance K: departure offsets of +-10 m and speeds in [5, 10] m/s "
