@@ -209,8 +209,7 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
             episode = Episode(session, road_map, scenario, rules, bridge.observation_radius, params.truth, events)
             progress = episode.record
             try:
-                _drive(session, road_map, scenario, params, factory, planner, seed, episode, steps_csv, goals_csv,
-                       run_hooks, out)
+                _drive(episode, params, planner, seed, factory, steps_csv, goals_csv, run_hooks, out)
             except EpisodeError as exc:     # bad input SUMO's own files reveal (an unknown vType)
                 start_error = RunInputError(str(exc))
                 progress.end("error", str(exc))
@@ -249,10 +248,10 @@ def _load_events(config_path: Path):
     return scenario_events.ScenarioEventRunner(events) if events else None
 
 
-def _drive(session: SumoSession, road_map: RoadMap, scenario, params: RunParameters, factory: AgentFactory,
-           planner: str, seed: int, episode: Episode, steps_csv: StepTable, goals_csv: GoalTable,
-           hooks: RunHooks, out: Path) -> None:
+def _drive(episode: Episode, params: RunParameters, planner: str, seed: int, factory: AgentFactory,
+           steps_csv: StepTable, goals_csv: GoalTable, hooks: RunHooks, out: Path) -> None:
     """Insert the ego, create the agent (or release the ego to SUMO), start the hooks and run the episode."""
+    session, road_map, scenario = episode.session, episode.road_map, episode.scenario
     bridge = params.bridge
     released = planner == SUMO_DRIVER
     ego_state = episode.insert_ego(release=released, vtype=bridge.sumo_vtype)

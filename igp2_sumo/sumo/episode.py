@@ -238,7 +238,7 @@ class Episode:
         `on_plan(now, frame, report)` follows each planning step, `on_step(now, cmd)` each step.
         """
         sim, record, observer, controller = self.sim, self.record, self.observer, self.controller
-        session, road_map, rules = self.session, self.road_map, self.rules
+        session, road_map = self.session, self.road_map
         dt, ego_id, goal = self.dt, self.ego_id, self.goal
         goal_edges = GoalEdges(road_map)
         routes = RouteMemory(sim, session.exceptions)
