@@ -21,11 +21,12 @@ import numpy as np
 import pandas as pd
 
 from igp2_sumo.experiments.results import OUTCOMES, RESULT_COLUMNS, ResultsError, read_results, run_dir_name
+from igp2_sumo.planning.predictors import RUN_PLANNERS
 
 #: Planner order of the tables and figures (the paper's); others follow alphabetically.
-PLANNER_ORDER = ("igp2", "igp2-map", "cvel", "cvel-avg", "cons", "sh-cvel")
+PLANNER_ORDER = RUN_PLANNERS      # the planner registry: IGP2, its baselines, then SUMO's driver
 PLANNER_LABELS = {"igp2": "IGP2", "igp2-map": "IGP2-MAP", "cvel": "CVel", "cvel-avg": "CVel-Avg", "cons": "Cons",
-                  "sh-cvel": "SH-CVel"}
+                  "sh-cvel": "SH-CVel", "sumo": "SUMO driver"}
 #: The outcomes counted as failures: every outcome but reached and collision, so the three rates add up.
 FAILURES = tuple(o for o in OUTCOMES if o not in ("reached", "collision"))
 #: The vehicle whose true-goal probability the goal figure shows (the paper's V1).
