@@ -35,6 +35,9 @@ def _cmd_run(args) -> int:
     try:
         if (args.config is None) == (args.net is None):
             raise UserError("give either a .sumocfg or --net NET.net.xml")
+        for option, value in (("--seed", args.seed), ("--instance", args.instance), ("--route-seed", args.route_seed)):
+            if value is not None and value < 0:
+                raise UserError(f"{option} must be >= 0, got {value}")
         if args.net is not None:
             args.config, args.out = _random_route_instance(args.net, args.route_seed, args.out, args.planner,
                                                            args.seed)

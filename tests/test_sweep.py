@@ -85,6 +85,8 @@ def children_with(marker: str) -> list[int]:
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\ninstance = [1]', "unknown key 'instance' (did you mean 'instances'?)"),
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\ninstances = {{start = 5, stop = 5}}', "instances: the range"),
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\ninstances = ["a"]', "instances: expected"),
+    (f'configs = ["{S2}"]\nplanners = ["cvel"]\ninstances = {{start = -1, stop = 2}}', "instances: must be >= 0, got -1"),
+    (f'configs = ["{S2}"]\nplanners = ["cvel"]\nseeds = [0, -2]', "seeds: must be >= 0, got -2"),
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\nmax_time = -1', "max_time: expected a number > 0"),
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\n[overrides]\nbridge.radius = 3', "unknown parameter 'bridge.radius'"),
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\n[overrides]\nbridge.stuck_time = "soon"', "expected a number"),

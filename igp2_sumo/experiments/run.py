@@ -33,6 +33,7 @@ from igp2_sumo.experiments.parameters import (ParameterError, RunParameters, app
                                               default_run_parameters)
 from igp2_sumo.experiments.rolling_goal import RollingGoal
 from igp2_sumo.experiments.run_hooks import RunContext, RunHooks, default_hooks
+from igp2_sumo.experiments.run_inputs import late_departure, non_negative_integer, route_gap
 from igp2_sumo.map import MapLoadError, RoadMap
 from igp2_sumo.map.sumo_config import config_instructions, read_sumocfg
 from igp2_sumo.sumo.ego_control import EgoController
@@ -217,6 +218,9 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
     wall_start = time.perf_counter()
     if planner not in PLANNERS:
         raise RunInputError(f"unknown planner {planner!r} (choose from {', '.join(PLANNERS)})")
+    for value, what in ((seed, "the seed (--seed)"), (instance or 0, "the instance (--instance)")):
+        if (problem := non_negative_integer(value, what)) is not None:
+            raise RunInputError(problem)
     config_path = Path(config_path)
     try:
         config = read_sumocfg(config_path)
@@ -235,6 +239,8 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
                                         offset=bridge.instance_offset, speed_range=bridge.instance_speed)
     except (MapLoadError, InputFileError, ScenarioError) as exc:
         raise RunInputError(str(exc)) from None
+    if (problem := route_gap(road_map, scenario, trees)) is not None:
+        raise RunInputError(problem)
     events = _load_events(config.path)
     factory = agent_factory or default_agent_factory()
 
@@ -243,6 +249,10 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
     if not limit > 0:
         raise RunInputError(f"the time limit must be > 0 s, got {limit:g}")
     end_of_run = config.begin + limit
+    limit_source = f"--max-time {max_time:g} s" if max_time is not None else (
+        f"the end of {config.path}" if config.end is not None else f"the default limit of {DEFAULT_MAX_TIME:g} s")
+    if (problem := late_departure(scenario, end_of_run, limit_source)) is not None:
+        raise RunInputError(problem)
 
     out = Path(out_dir) if out_dir is not None else default_out_dir(config.path, planner, seed, instance)
     out.mkdir(parents=True, exist_ok=True)

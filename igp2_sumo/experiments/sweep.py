@@ -110,7 +110,15 @@ def _fail(path: Path, message: str) -> ExperimentError:
 
 
 def _int_list(path: Path, key: str, value: Any, default: tuple[int, ...]) -> tuple[int, ...]:
-    """An int, a list of ints, or a range table {start, stop[, step]} (stop exclusive)."""
+    """An int, a list of ints, or a range table {start, stop[, step]} (stop exclusive); all >= 0."""
+    items = _int_items(path, key, value, default)
+    negative = [v for v in items if v < 0]
+    if negative:
+        raise _fail(path, f"{key}: must be >= 0, got {negative[0]}")
+    return items
+
+
+def _int_items(path: Path, key: str, value: Any, default: tuple[int, ...]) -> tuple[int, ...]:
     if value is None:
         return default
     if isinstance(value, bool):
