@@ -167,6 +167,71 @@ def test_results_file_lines_repair_and_lock(tmp_path):
         ResultsFile(tmp_path / "other.csv")
 
 
+def cli_sweep(*args, cwd: Path) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "igp2_sumo.cli", "sweep", *map(str, args)], cwd=cwd,
+                          capture_output=True, text=True, timeout=120)
+
+
+def assert_one_line_error(result: subprocess.CompletedProcess, *words: str) -> None:
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("igp2-sumo: error: "), result.stderr
+    for word in words:
+        assert word in lines[0], lines[0]
+
+
+@pytest.mark.parametrize("trailing_slash", [False, True])
+def test_out_naming_a_folder_is_one_line_and_leaves_no_files(tmp_path, trailing_slash):
+    toml = experiment(tmp_path)
+    (tmp_path / "results").mkdir()
+    before = sorted(tmp_path.rglob("*"))
+    out = "results/" if trailing_slash else "results"
+    result = cli_sweep(toml, "--out", out, cwd=tmp_path)
+    assert_one_line_error(result, "results", "is a folder", "t.csv")
+    assert sorted(tmp_path.rglob("*")) == before        # no results.lock, no CSV
+
+
+def test_a_malformed_scheduler_address_is_one_line(tmp_path):
+    pytest.importorskip("distributed")
+    toml = experiment(tmp_path)
+    result = cli_sweep(toml, "--scheduler", "foo:bar", "--out", tmp_path / "r.csv", cwd=tmp_path)
+    assert_one_line_error(result, "foo:bar", "tcp://HOST:PORT")
+    assert "Exception ignored" not in result.stderr
+    assert not (tmp_path / "r.csv").exists()
+
+
+def test_dry_run_creates_neither_the_csv_nor_its_lock(tmp_path):
+    toml = experiment(tmp_path)
+    result = cli_sweep(toml, "--out", tmp_path / "out" / "r.csv", "--dry-run", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "4 runs, 0 already in" in result.stderr and "4 to run (dry run)" in result.stderr
+    assert "s2 cvel i1 s0" in result.stderr
+    assert not (tmp_path / "out").exists()
+    # on an existing CSV the dry run counts its rows and leaves it as it was, a partial last line too
+    path = tmp_path / "r.csv"
+    row = {c: "" for c in RESULT_COLUMNS} | {"config": str(S2), "planner": "cvel", "instance": 1, "seed": 0,
+                                             "param_hash": load_experiment(toml).param_hash, "outcome": "reached"}
+    text = ",".join(RESULT_COLUMNS) + "\n" + format_row(row) + "t,s2"
+    path.write_text(text)
+    result = cli_sweep(toml, "--out", path, "--dry-run", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "4 runs, 1 already in" in result.stderr and "3 to run (dry run)" in result.stderr
+    assert path.read_text() == text
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.csv", "t.toml"]
+
+
+def test_a_second_sweep_through_a_symlink_to_the_same_csv_is_refused(tmp_path):
+    toml = experiment(tmp_path)
+    real = tmp_path / "data" / "r.csv"
+    real.parent.mkdir()
+    link = tmp_path / "link.csv"
+    link.symlink_to(real)
+    with ResultsFile(real):                  # a sweep writing to the file under its own name
+        result = cli_sweep(toml, "--out", link, cwd=tmp_path)
+    assert_one_line_error(result, "another sweep is writing to this file")
+    assert read_rows(real) == []
+
+
 # -- local sweeps ----------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def base(tmp_path_factory):

@@ -347,6 +347,7 @@ class DaskExecutor(Executor):
         except ImportError:
             raise ExecutorError("--scheduler needs Dask: pip install 'igp2-sumo[dask]'") from None
         self.address = address
+        check_scheduler_address(address)
         try:
             self.client = Client(address, timeout=f"{connect_timeout:g}s", set_as_default=False)
         except (OSError, TimeoutError) as exc:
@@ -388,6 +389,23 @@ class DaskExecutor(Executor):
         if self._futures:
             self.client.cancel(self._futures, force=True)
         self.client.close()
+
+
+def check_scheduler_address(address: str) -> None:
+    """Refuse a malformed scheduler address before a Client exists: a Client that fails to parse
+    it would print a traceback from its __del__ after a 20 s close timeout."""
+    try:
+        from distributed.comm.addressing import parse_address, parse_host_port
+    except ImportError:
+        raise ExecutorError("--scheduler needs Dask: pip install 'igp2-sumo[dask]'") from None
+
+    try:
+        scheme, location = parse_address(address)
+        if scheme in ("tcp", "tls"):
+            parse_host_port(location)
+    except ValueError as exc:
+        raise ExecutorError(f"bad Dask scheduler address {address!r} ({exc}); "
+                            f"give tcp://HOST:PORT, e.g. tcp://127.0.0.1:8786") from None
 
 
 def _task_name(spec: RunSpec) -> str:

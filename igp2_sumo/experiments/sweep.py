@@ -21,8 +21,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
-from igp2_sumo.experiments.executors import (DEFAULT_TIMEOUT, DaskExecutor, Executor, LocalExecutor, RunSpec)
-from igp2_sumo.experiments.results import ResultsFile, row_key, run_dir_name
+from igp2_sumo.experiments.executors import (DEFAULT_TIMEOUT, DaskExecutor, Executor, LocalExecutor, RunSpec,
+                                             check_scheduler_address)
+from igp2_sumo.experiments.results import ResultsError, ResultsFile, read_rows, row_key, run_dir_name
 
 #: Top-level keys of an experiment file.
 EXPERIMENT_KEYS = ("name", "description", "configs", "planners", "instances", "seeds", "max_time", "timeout",
@@ -413,10 +414,19 @@ def run_sweep(experiment_path, out=None, artifacts=None, workers: int | None = N
         if sep and target.endswith(".py"):   # the runs may start in another folder (Dask workers)
             agent_factory = f"{Path(target).resolve()}:{function}"
     results_path = Path(out) if out is not None else default_results_path(experiment)
+    if results_path.is_dir() or str(out or "").endswith("/"):
+        raise ResultsError(f"{results_path}: is a folder; --out takes the results CSV file, "
+                           f"e.g. {results_path / (experiment.name + '.csv')}")
     specs = experiment.runs(artifacts=Path(artifacts) if artifacts is not None else None, timeout=timeout,
                             agent_factory=agent_factory)
     outcomes: dict[str, int] = {}
-    with ResultsFile(results_path) as results:
+    if dry_run:
+        return _dry_run(experiment, specs, results_path, retry_errors, stream)
+    if scheduler:
+        check_scheduler_address(scheduler)
+    # Opened (and locked) by its resolved path: a second sweep writing to the same file through a
+    # symbolic link takes the same lock and is refused.
+    with ResultsFile(results_path.resolve()) as results:
         if results.repaired:
             print(f"igp2-sumo sweep: {results_path}: dropped a partial last line (a sweep was killed "
                   f"while writing)", file=stream)
@@ -428,12 +438,9 @@ def run_sweep(experiment_path, out=None, artifacts=None, workers: int | None = N
                 print(f"igp2-sumo sweep: {results_path}: running {dropped} error run(s) again", file=stream)
         todo = [s for s in specs if s.key not in results.done]
         skipped = len(specs) - len(todo)
-        if dry_run or not todo:
+        if not todo:
             print(f"igp2-sumo sweep: {experiment.name}: {len(specs)} runs, {skipped} already in {results_path}, "
-                  f"{len(todo)} to run" + (" (dry run)" if dry_run and todo else ""), file=stream)
-            if dry_run:
-                for spec in todo:
-                    print(f"  {spec.label()} [{spec.config}, {spec.param_hash}]", file=stream)
+                  f"0 to run", file=stream)
             return SweepResult(experiment, results_path, len(specs), skipped, 0, 0, outcomes)
         executor = make_executor(workers, scheduler)
         bar = Progress(len(todo), stream, enabled=progress)
@@ -455,6 +462,20 @@ def run_sweep(experiment_path, out=None, artifacts=None, workers: int | None = N
             bar.close()
             executor.close()
         return SweepResult(experiment, results_path, len(specs), skipped, bar.done, errors, outcomes)
+
+
+def _dry_run(experiment: Experiment, specs: list[RunSpec], results_path: Path, retry_errors: bool,
+             stream: TextIO) -> SweepResult:
+    """List the runs still to do without creating, locking or repairing the results file."""
+    rows = read_rows(results_path)
+    done = {row_key(r) for r in rows if not (retry_errors and r.get("outcome") == "error")}
+    todo = [s for s in specs if s.key not in done]
+    skipped = len(specs) - len(todo)
+    print(f"igp2-sumo sweep: {experiment.name}: {len(specs)} runs, {skipped} already in {results_path}, "
+          f"{len(todo)} to run" + (" (dry run)" if todo else ""), file=stream)
+    for spec in todo:
+        print(f"  {spec.label()} [{spec.config}, {spec.param_hash}]", file=stream)
+    return SweepResult(experiment, results_path, len(specs), skipped, 0, 0, {})
 
 
 def describe_result(result: SweepResult) -> str:
