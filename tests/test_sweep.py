@@ -232,6 +232,64 @@ def test_a_second_sweep_through_a_symlink_to_the_same_csv_is_refused(tmp_path):
     assert read_rows(real) == []
 
 
+SLOW_FACTORY = '''
+import time
+from igp2_sumo.experiments.run import default_agent_factory
+
+
+def make(*args):
+    time.sleep(4)                # the run stays in flight a while
+    return default_agent_factory()(*args)
+'''
+
+
+def _slow_sweep(tmp_path: Path, stderr) -> subprocess.Popen:
+    factory = tmp_path / "slow.py"
+    factory.write_text(SLOW_FACTORY)
+    toml = experiment(tmp_path, planners=("cvel",), instances="[1]")
+    return subprocess.Popen([sys.executable, "-m", "igp2_sumo.cli", "sweep", str(toml), "--workers", "1", "--out",
+                             str(tmp_path / "r.csv"), "--agent-factory", f"{factory}:make"], cwd=tmp_path,
+                            stdout=subprocess.DEVNULL, stderr=stderr)
+
+
+def test_the_progress_bar_moves_on_a_terminal_while_a_run_is_in_flight(tmp_path):
+    import fcntl
+    import pty
+    import struct
+    import termios
+
+    master, slave = pty.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 120, 0, 0))
+    process = _slow_sweep(tmp_path, slave)
+    os.close(slave)
+    output = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:          # EIO: the sweep closed the terminal
+            break
+        if not chunk:
+            break
+        output += chunk
+    os.close(master)
+    assert process.wait(timeout=120) == 0
+    frames = [f for f in output.decode(errors="replace").replace("\n", "\r").split("\r") if " done, " in f]
+    waiting = {f.split("elapsed ")[1].split(",")[0] for f in frames if "0/1 done, 0 failed, 1 left" in f}
+    assert len(waiting) >= 2, frames          # elapsed time moved before the run ended
+    assert any("1/1 done, 0 failed, 0 left" in f for f in frames), frames
+
+
+def test_the_progress_bar_off_a_terminal_is_whole_lines(tmp_path):
+    process = _slow_sweep(tmp_path, subprocess.PIPE)
+    _, err = process.communicate(timeout=120)
+    assert process.returncode == 0, err
+    text = err.decode()
+    assert "\r" not in text and "\x1b" not in text
+    lines = [line for line in text.splitlines() if " done, " in line]
+    assert "0/1 done, 0 failed, 1 left" in lines[0] and "1/1 done, 0 failed, 0 left" in lines[-1]
+    assert len(lines) == 2                     # a line at the start and one at the end, nothing between
+
+
 # -- local sweeps ----------------------------------------------------------------------------
 @pytest.fixture(scope="module")
 def base(tmp_path_factory):

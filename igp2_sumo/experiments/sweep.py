@@ -14,12 +14,16 @@ import glob
 import hashlib
 import json
 import math
+import os
 import sys
+import threading
 import time
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
+
+from tqdm import tqdm
 
 from igp2_sumo.experiments.executors import (DEFAULT_TIMEOUT, DaskExecutor, Executor, LocalExecutor, RunSpec,
                                              check_scheduler_address)
@@ -309,15 +313,26 @@ def load_experiment(path) -> Experiment:
 
 
 # -- progress --------------------------------------------------------------------------------
-def _clock(seconds: float) -> str:
-    seconds = max(0, int(round(seconds)))
-    return f"{seconds // 3600}:{seconds // 60 % 60:02d}:{seconds % 60:02d}"
+def _columns(stream: TextIO) -> int:
+    """The width of the terminal `stream` writes to (100 when it tells none)."""
+    try:
+        return os.get_terminal_size(stream.fileno()).columns or 100
+    except (AttributeError, OSError, ValueError):
+        return 100
 
 
 class Progress:
-    """A one-line progress bar on stderr: done / failed / remaining and the time left."""
+    """The sweep's progress bar on stderr (tqdm): done / failed / left, elapsed time and ETA.
 
-    WIDTH = 24
+    On a terminal a thread redraws the bar every REFRESH seconds, so elapsed time and ETA move
+    while runs are in flight. Elsewhere (a log file, a pipe) there are no carriage returns or
+    escape codes: the same line is printed whole, at most every LOG_PERIOD seconds and at the end.
+    """
+
+    REFRESH = 1.0        # [s] redraw period on a terminal
+    LOG_PERIOD = 10.0    # [s] least time between two lines elsewhere
+    FORMAT = ("{percentage:3.0f}%|{bar:24}| {n_fmt}/{total_fmt} done{postfix}, "
+              "elapsed {elapsed}, ETA {remaining}")
 
     def __init__(self, total: int, stream: TextIO | None = None, enabled: bool = True):
         self.total = total
@@ -327,54 +342,78 @@ class Progress:
         self.enabled = enabled
         self.tty = bool(getattr(self.stream, "isatty", lambda: False)())
         self.started = time.monotonic()
-        self._last_plain = 0.0
-        self._drawn = False
+        self._last_plain = -math.inf
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._bar: tqdm | None = None
+        self._thread: threading.Thread | None = None
+
+    def _counts(self) -> str:
+        return f"{self.failed} failed, {self.total - self.done} left"
 
     def line(self) -> str:
-        left = self.total - self.done
-        fraction = self.done / self.total if self.total else 1.0
-        filled = int(round(self.WIDTH * fraction))
-        elapsed = time.monotonic() - self.started
-        eta = _clock(elapsed / self.done * left) if self.done else "?"
-        return (f"[{'#' * filled}{'.' * (self.WIDTH - filled)}] {self.done}/{self.total} done, "
-                f"{self.failed} failed, {left} left, elapsed {_clock(elapsed)}, ETA {eta}")
-
-    def _draw(self, force: bool = False) -> None:
-        if not self.enabled:
-            return
-        if self.tty:
-            self.stream.write("\r" + self.line() + "\x1b[K")
-            self._drawn = True
-        else:
-            now = time.monotonic()
-            if force or now - self._last_plain >= 10.0 or self.done == self.total:
-                self.stream.write(self.line() + "\n")
-                self._last_plain = now
-        self.stream.flush()
+        """The bar as one line of text."""
+        return tqdm.format_meter(self.done, self.total, time.monotonic() - self.started,
+                                 bar_format=self.FORMAT, postfix=self._counts(), ascii=True)
 
     def start(self) -> None:
-        self._draw(force=True)
+        if not self.enabled:
+            return
+        if not self.tty:
+            self._plain(force=True)
+            return
+        # smoothing=0: the ETA is from the mean time per run so far, not from the last few
+        self._bar = tqdm(total=self.total, file=self.stream, bar_format=self.FORMAT, smoothing=0,
+                         ncols=_columns(self.stream), mininterval=0, leave=True)
+        self._bar.set_postfix_str(self._counts(), refresh=True)
+        self._thread = threading.Thread(target=self._tick, name="igp2-sweep-progress", daemon=True)
+        self._thread.start()
+
+    def _tick(self) -> None:
+        while not self._stop.wait(self.REFRESH):
+            with self._lock:
+                if self._bar is not None:
+                    self._bar.refresh()
+
+    def _plain(self, force: bool = False) -> None:
+        now = time.monotonic()
+        if force or now - self._last_plain >= self.LOG_PERIOD or self.done == self.total:
+            self.stream.write(self.line() + "\n")
+            self.stream.flush()
+            self._last_plain = now
 
     def update(self, failed: bool) -> None:
-        self.done += 1
-        self.failed += int(failed)
-        self._draw()
+        with self._lock:
+            self.done += 1
+            self.failed += int(failed)
+            if not self.enabled:
+                return
+            if self._bar is not None:
+                self._bar.set_postfix_str(self._counts(), refresh=False)
+                self._bar.update(1)
+                self._bar.refresh()
+            else:
+                self._plain()
 
     def message(self, text: str) -> None:
         """Print a line above the bar."""
         if not self.enabled:
             return
-        if self.tty and self._drawn:
-            self.stream.write("\r\x1b[K")
-        self.stream.write(text + "\n")
-        if self.tty:
-            self._draw()
-        self.stream.flush()
+        with self._lock:
+            if self._bar is not None:
+                self._bar.write(text, file=self.stream)
+            else:
+                self.stream.write(text + "\n")
+                self.stream.flush()
 
     def close(self) -> None:
-        if self.enabled and self.tty and self._drawn:
-            self.stream.write("\n")
-            self.stream.flush()
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join()
+        with self._lock:
+            if self._bar is not None:
+                self._bar.close()
+                self._bar = None
 
 
 # -- the sweep -------------------------------------------------------------------------------
