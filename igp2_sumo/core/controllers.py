@@ -19,6 +19,8 @@ class SteeringParams:
     lookahead_time: float = 0.8     # [s] look-ahead distance = max(min, time x speed)
     min_lookahead: float = 4.0      # [m]
 
+    RANGES = {"gain": "> 0", "lookahead_time": ">= 0", "min_lookahead": "> 0"}
+
 
 @dataclass(frozen=True)
 class IDMParams:
@@ -30,6 +32,9 @@ class IDMParams:
     min_gap: float = 2.0            # s0 [m] bumper-to-bumper at standstill
     delta: float = 4.0              # acceleration exponent
     max_deceleration: float = 7.0   # clip of the command [m/s^2]
+
+    RANGES = {"max_acceleration": "> 0", "comfortable_deceleration": "> 0", "time_headway": ">= 0", "min_gap": ">= 0",
+              "delta": "> 0", "max_deceleration": "> 0"}
 
 
 def steering_command(x: float, y: float, heading: float, target_x: float, target_y: float,

@@ -41,6 +41,9 @@ class RewardWeights:
     normalisation_scale: float = 20.0  # [s-equivalent] c at which the normalised reward is -0.5
     resolution: float = 0.5          # [s] time step on which jerk and curvature are evaluated
 
+    RANGES = {"time": ">= 0", "jerk_lon": ">= 0", "jerk_lat": ">= 0", "curvature": ">= 0", "safety": ">= 0",
+              "safe_headway": ">= 0", "normalisation_scale": "> 0", "resolution": "> 0"}
+
 
 @dataclass(frozen=True)
 class RewardResult:

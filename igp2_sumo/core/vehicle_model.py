@@ -15,6 +15,9 @@ class BicycleParams:
     max_deceleration: float = 7.0   # [m/s^2] emergency braking
     max_speed: float = 30.0         # [m/s]
 
+    RANGES = {"max_steer": "(0, 1.5707963267948966)", "max_acceleration": "> 0", "max_deceleration": "> 0",
+              "max_speed": "> 0"}
+
 
 def bicycle_step(x: float, y: float, heading: float, speed: float, acceleration: float,
                  steer: float, dt: float, wheelbase: float,

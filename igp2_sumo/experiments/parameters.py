@@ -4,6 +4,12 @@
 bridge's true-maneuver reader) and `planner` (contributed by `igp2_sumo.planning`, whose own
 dataclass has sections of its own). `apply_overrides` replaces any leaf by a dotted key,
 casting the string to the field's declared type; unknown keys fail with close matches.
+
+Each parameter dataclass declares the valid values of its fields beside them, as a class
+attribute `RANGES = {field: spec}` (not a dataclass field): a spec is a bound ("> 0", ">= 1",
+"<= 0") or an interval ("[0, 1]", "(0, 1]") for numbers (each element of a tuple; None
+always passes where the type allows it), or a tuple of the accepted strings. A value outside
+its range fails like an unknown key, with one line.
 """
 
 from __future__ import annotations
@@ -11,6 +17,8 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import enum
+import math
+import re
 import types
 import typing
 from dataclasses import dataclass, field
@@ -28,7 +36,6 @@ class BridgeParams:
     """What the bridge between SUMO and the ego agent does, with the paper's values."""
 
     observation_radius: float = 50.0         # [m] ego's sensing radius (paper, towns)
-    replan_period: float = 1.0               # [s] 1 Hz (paper); for agents that read it (IGP2: planner.agent.replan_period)
     off_road_margin: float = 1.0             # [m] tolerance beyond the lane edges
     off_road_time: float = 1.0               # [s] off the road this long -> outcome off_route
     stuck_time: float = 30.0                 # [s] standing still this long -> outcome stuck
@@ -38,6 +45,10 @@ class BridgeParams:
     instance_offset: float = 10.0            # [m] random instances: departPos offset in [-x, +x]
     instance_speed: tuple[float, float] = (5.0, 10.0)   # [m/s] random instances: departSpeed range
     rolling_goal: bool = False               # towns: goal = farthest route point in view; off the route fails
+
+    RANGES = {"observation_radius": "> 0", "off_road_margin": ">= 0", "off_road_time": ">= 0", "stuck_time": "> 0",
+              "stuck_speed": ">= 0", "lane_change_duration": ">= 0", "step_length": "> 0", "instance_offset": ">= 0",
+              "instance_speed": ">= 0"}
 
 
 @dataclass(frozen=True)
@@ -123,8 +134,8 @@ def _resolve_path(params: Any, key: str) -> list[str]:
 def _unknown(params: Any, key: str) -> ParameterError:
     valid = leaf_keys(params)
     close = difflib.get_close_matches(key, valid, n=3, cutoff=0.75)
-    if not close and "." not in key:
-        close = [k for k in valid if k.rsplit(".", 1)[-1] == key][:3]
+    if not close:   # the same last name in another section ('recognition.view_radius')
+        close = [k for k in valid if k.rsplit(".", 1)[-1] == key.rsplit(".", 1)[-1]][:3]
     sections = section_names(params)
     hint = f"; did you mean {', '.join(close)}?" if close else ""
     return ParameterError(f"unknown parameter {key!r}{hint} (sections: {', '.join(sections) or 'none'})")
@@ -161,6 +172,8 @@ def cast_value(text: str, kind: Any, key: str = "") -> Any:
         if not args:
             return tuple(items)
         if len(args) == 2 and args[1] is Ellipsis:
+            if typing.get_origin(args[0]) is tuple:   # pairs: "name,1;other,2"
+                return tuple(cast_value(t, args[0], key) for t in text.strip().split(";") if t.strip())
             return tuple(cast_value(t, args[0], key) for t in items)
         if len(items) != len(args):
             raise ParameterError(f"{key}: expected {len(args)} comma-separated values, got {text!r}")
@@ -184,12 +197,57 @@ def cast_value(text: str, kind: Any, key: str = "") -> Any:
             raise ParameterError(f"{key}: expected a number, got {text!r}") from None
     if kind is str or kind is Any:
         return text
+    if kind is object:   # a free value (IPOPT options): a number when it reads as one
+        for number in (int, float):
+            try:
+                return number(text.strip())
+            except ValueError:
+                pass
+        return text.strip()
     if isinstance(kind, type) and issubclass(kind, enum.Enum):
         for member in kind:
             if text.strip() in (member.name, str(member.value)) or text.strip().upper() == member.name:
                 return member
         raise ParameterError(f"{key}: expected one of {', '.join(m.name for m in kind)}, got {text!r}")
     raise ParameterError(f"{key}: parameters of type {kind!r} cannot be set from the command line")
+
+
+_BOUND = re.compile(r"^(>=|>|<=|<)\s*(\S+)$")
+_INTERVAL = re.compile(r"^([\[(])\s*([^,\s]+)\s*,\s*([^\]\)\s]+)\s*([\])])$")
+
+
+def _within(number: float, spec: str) -> bool:
+    """Whether a number lies in a range spec ("> 0", ">= 1", "[0, 1]", "(0, 1]", ...)."""
+    if math.isnan(number):
+        return False
+    spec = spec.strip()
+    bound = _BOUND.match(spec)
+    if bound:
+        op, limit = bound.group(1), float(bound.group(2))
+        return {">": number > limit, ">=": number >= limit, "<": number < limit, "<=": number <= limit}[op]
+    interval = _INTERVAL.match(spec)
+    if interval:
+        left, low, high, right = interval.group(1), float(interval.group(2)), float(interval.group(3)), interval.group(4)
+        return (number >= low if left == "[" else number > low) and (number <= high if right == "]" else number < high)
+    raise ValueError(f"not a range: {spec!r}")
+
+
+def range_of(obj: Any, name: str):
+    """The declared valid values of field `name` of a parameter dataclass (None: any of its type)."""
+    return (getattr(type(obj), "RANGES", None) or {}).get(name)
+
+
+def range_problem(value: Any, spec) -> str | None:
+    """Why `value` is outside `spec` (see module doc), or None when it is inside."""
+    if spec is None or value is None:
+        return None
+    if isinstance(spec, tuple):
+        return None if value in spec else f"must be one of {', '.join(map(str, spec))}"
+    if isinstance(value, tuple):
+        return f"each value must be {spec}" if any(range_problem(v, spec) for v in value) else None
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    return None if _within(float(value), spec) else f"must be {spec}"
 
 
 def _set(obj: Any, path: list[str], text: str, key: str, root: Any) -> Any:
@@ -205,6 +263,9 @@ def _set(obj: Any, path: list[str], text: str, key: str, root: Any) -> Any:
             raise ParameterError(f"{key!r} is a section; set one of its keys: "
                                  f"{', '.join(leaf_keys(current, key + '.'))}")
         value = cast_value(text, _field_type(obj, head), key)
+        problem = range_problem(value, range_of(obj, head))
+        if problem is not None:
+            raise ParameterError(f"{key}: {problem}, got {text!r}")
         return dataclasses.replace(obj, **{head: value})
     return dataclasses.replace(obj, **{head: _set(current, path[1:], text, key, root)})
 

@@ -42,6 +42,9 @@ class ControlParams:
     projection_chunk: int = 60         # grid steps of others projected onto the path at once
     envelope_time: float = 0.5         # [s] time constant for braking back under the speed envelope
 
+    RANGES = {"leader_lateral": ">= 0", "stop_speed": ">= 0", "hard_deceleration": "> 0", "projection_chunk": ">= 1",
+              "envelope_time": "> 0"}
+
 
 class PathTracker:
     """Incremental projection onto a reference path (the vehicle moves forward)."""

@@ -39,6 +39,10 @@ class GiveWayParams:
     standing_speed: float = 0.5      # [m/s] conservative policy: slower than this on the approach of
                                      # a link that yields itself is waiting at its own line, not oncoming
 
+    RANGES = {"time_gap": ">= 0", "arrival_margin": ">= 0", "approach": "> 0", "conflict_distance": "> 0",
+              "zone_radius": ">= 0", "lane_radius": ">= 0", "risk_threshold": "[0, 1]", "merge_length": ">= 0",
+              "standing_speed": ">= 0"}
+
 
 def _sample(lanes, spacing: float = 0.5, head: float | None = None) -> np.ndarray:
     pts = []

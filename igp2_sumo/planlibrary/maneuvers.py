@@ -57,6 +57,11 @@ class ManeuverParams:
                                             # prediction would block every goal behind it for good)
     give_way: GiveWayParams = field(default_factory=GiveWayParams)
 
+    RANGES = {"max_lateral_acceleration": "> 0", "acceleration": "> 0", "deceleration": "> 0", "lane_change_time": "> 0",
+              "min_lane_change_length": "> 0", "lane_change_runout": ">= 0", "follow_horizon": "> 0",
+              "turn_exit_length": ">= 0", "stop_duration": ">= 0", "stop_approach": ">= 0", "leader_gap": ">= 0",
+              "give_way_distance": "> 0", "leader_min_speed": ">= 0"}
+
 
 @dataclass(eq=False)
 class DrivingContext:

@@ -77,6 +77,12 @@ class SmootherParams:
     hessian_approximation: str = "exact"  #: IPOPT hessian_approximation ("exact"/"limited-memory")
     ipopt_options: tuple[tuple[str, object], ...] = ()  #: extra IPOPT options (name, value)
 
+    RANGES = {"lambda_acc": ">= 0", "lambda_dt": "> 0", "dt": "> 0", "v_max": "> 0", "a_max": "> 0", "n_steps": ">= 2",
+              "n_knots": ">= 2", "stop_speed": ">= 0", "stop_tol": ">= 0", "same_point_tol": ">= 0",
+              "kappa_tol": ">= 0", "corner_radius": ">= 0", "max_duration": "> 0", "check_tol": ">= 0", "tol": "> 0",
+              "acceptable_tol": "> 0", "max_iter": ">= 1", "mu_strategy": ("monotone", "adaptive"), "mu_init": "> 0",
+              "hessian_approximation": ("exact", "limited-memory")}
+
     @property
     def lambda_step(self) -> float:
         """Weight of (v_{t+1} - v_t)^2 per step of dt: lambda_acc (lambda_dt / dt)^2 [-].

@@ -50,6 +50,9 @@ class AgentParams:
     prune_distance: float | None = None
     prune_min_vehicles: int = 5
 
+    RANGES = {"replan_period": "> 0", "prediction_horizon": "> 0", "cvel_average_window": "> 0",
+              "execution_min_weight": "[0, 1]", "prune_distance": ">= 0", "prune_min_vehicles": ">= 0"}
+
 
 @dataclass(frozen=True)
 class PlannerParams:

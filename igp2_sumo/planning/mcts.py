@@ -49,6 +49,10 @@ class MCTSParams:
     influence_radius: float = 15.0    # [m] vehicles that stay farther from a segment cannot have changed it
     influence_lookahead: float = 4.0  # [s] ... also counting where they are this long after it
 
+    RANGES = {"simulations": ">= 1", "max_depth": ">= 1", "r_collision": "<= 0", "r_term": "<= 0",
+              "exploration": ">= 0", "dt": "> 0", "max_macro_duration": "> 0",
+              "depth_limit_reward": ("constant", "heuristic"), "influence_radius": ">= 0", "influence_lookahead": ">= 0"}
+
 
 @dataclass
 class ActionStats:

@@ -37,6 +37,9 @@ class GoalGenerationParams:
     stopping_max_speed: float = 0.5  #: [m/s] a stopping goal is reached at or below this speed
     max_lanes: int = 400             #: safety bound on the lane-graph walk [lanes]
 
+    RANGES = {"view_radius": "> 0", "goal_margin": ">= 0", "end_setback": ">= 0", "stopping_speed": ">= 0",
+              "stopping_radius": "> 0", "stopping_max_speed": ">= 0", "max_lanes": ">= 1"}
+
 
 @dataclass(frozen=True, eq=False)
 class RoadGoal(PointGoal):

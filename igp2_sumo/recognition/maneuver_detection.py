@@ -34,6 +34,8 @@ class DetectionParams:
     give_way_distance: float = 30.0  #: [m] give-way is applicable this close to a yielding junction
     lane_change_offset: float = 0.3  #: [m] off-centre towards a side: a lane change into this lane
 
+    RANGES = {"accuracy": "[0, 1]", "stop_speed": ">= 0", "give_way_distance": ">= 0", "lane_change_offset": ">= 0"}
+
 
 class ManeuverDetector(Protocol):
     """Anything that gives p(current maneuver) for an observed vehicle."""

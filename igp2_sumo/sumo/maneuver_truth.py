@@ -36,6 +36,8 @@ class ManeuverTruthParams:
     give_way_speed: float = 1.0      # [m/s] nearly standing, for GIVE_WAY
     give_way_distance: float = 15.0  # [m] from the end of the lane before the junction
 
+    RANGES = {"lateral_speed": ">= 0", "stop_speed": ">= 0", "give_way_speed": ">= 0", "give_way_distance": ">= 0"}
+
 
 class NextLink(NamedTuple):
     """The link a vehicle takes at the junction ahead (from `vehicle.getNextLinks`); a named
