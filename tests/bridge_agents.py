@@ -164,7 +164,7 @@ def make_agent(planner, road_map, ego_state, goal, params, seed):
                              stop_at=_env("BRIDGE_AGENT_STOP_AT"), decel=_env("BRIDGE_AGENT_DECEL") or 3.0,
                              raise_at=_env("BRIDGE_AGENT_RAISE_AT"), stuck_at=_env("BRIDGE_AGENT_STUCK_AT"),
                              drift=_env("BRIDGE_AGENT_DRIFT"),
-                             replan_period=params.bridge.replan_period)
+                             replan_period=params.planner.agent.replan_period)
 
 
 class RecordingAgent:

@@ -72,4 +72,4 @@ def wrong_turn(planner, road_map, ego_state, goal, params, seed):
     if len(route) < 2:
         raise RuntimeError("TOWN_AGENT_ROUTE must name the ego's route edges")
     return WrongTurnAgent(road_map, ego_state, route, speed=float(os.environ.get("TOWN_AGENT_SPEED") or 6.0),
-                          replan_period=params.bridge.replan_period)
+                          replan_period=params.planner.agent.replan_period)

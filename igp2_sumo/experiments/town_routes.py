@@ -196,7 +196,7 @@ def write_town_instance(road_map: RoadMap, net_file: Path, route_file: Path, con
         '<?igp2-set bridge.rolling_goal="true"?>\n'
         "<!-- Goals of the other vehicles are the road ends visible in the ego's view region, its\n"
         "     observation circle (paper, III-D: goals bounded by the ego vehicle's view region). -->\n"
-        f'<?igp2-set recognition.view_radius="{traffic.observation_radius:g}"?>\n'
+        f'<?igp2-set recognition.goal_generation.view_radius="{traffic.observation_radius:g}"?>\n'
         '<configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
         'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/sumoConfiguration.xsd">\n'
         "    <input>\n"

@@ -98,8 +98,6 @@ class RecognitionParams:
     time_budget: float | None = None     #: [s] A* CPU time per search; off: the same seed gives the same
                                          #: run on any machine (the expansion counts bound a search)
     max_depth: int = 6                   #: macro actions per plan at most
-    view_radius: float = 1000.0          #: [m] ego's view circle for goal generation (towns: 50)
-    stopping_speed: float = 0.3          #: [m/s] below this a stopping goal is added
     prior: tuple[tuple[str, float], ...] = ()   #: (goal name, prior weight); unnamed goals weigh 1
     smooth: bool = True                  #: velocity-smooth every plan
     prediction_dt: float = 0.1           #: [s] grid of the other vehicles' predictions
@@ -124,6 +122,17 @@ class RecognitionParams:
     smoother: SmootherParams = field(default_factory=SmootherParams)
     detection: DetectionParams = field(default_factory=DetectionParams)
     goal_generation: GoalGenerationParams = field(default_factory=GoalGenerationParams)
+    # the other vehicles' maneuvers in inverse planning (see recognition_maneuver_params)
+    lane_change_time: float = 2.0        #: [s] SUMO's --lanechange.duration in the shipped configs
+    follow_horizon: float = 200.0        #: [m] lane-follow look-ahead
+    max_lateral_acceleration: float = 5.5   #: [m/s^2] netconvert's turn-speed limit
+
+    RANGES = {"beta": "> 0", "gamma": "> 0", "plans_per_goal": ">= 1", "max_expansions": ">= 1",
+              "max_total_expansions": ">= 1", "time_budget": "> 0", "max_depth": ">= 1", "prior": ">= 0",
+              "prediction_dt": "> 0", "prediction_horizon": "> 0", "gap_goal_radius": "> 0",
+              "max_cached_vehicles": ">= 1", "replan_interval": ">= 0", "replan_speed_change": ">= 0",
+              "replan_cost_increase": ">= 0", "negligible_weight": "[0, 1)", "negligible_margin": ">= 0",
+              "lane_change_time": "> 0", "follow_horizon": "> 0", "max_lateral_acceleration": "> 0"}
 
     def astar(self, plans: int | None = None) -> AStarParams:
         return AStarParams(plans=self.plans_per_goal if plans is None else plans,
@@ -140,11 +149,11 @@ class RecognitionParams:
         return cls(**base)
 
     def goal_params(self) -> GoalGenerationParams:
-        g = self.goal_generation
-        return GoalGenerationParams(view_radius=self.view_radius, goal_margin=g.goal_margin,
-                                    end_setback=g.end_setback, stopping_speed=self.stopping_speed,
-                                    stopping_radius=g.stopping_radius, stopping_max_speed=g.stopping_max_speed,
-                                    max_lanes=g.max_lanes)
+        return self.goal_generation
+
+    def maneuver_params(self) -> ManeuverParams:
+        """The maneuver library of inverse planning with these settings."""
+        return recognition_maneuver_params(self.lane_change_time, self.follow_horizon, self.max_lateral_acceleration)
 
 
 def recognition_maneuver_params(lane_change_time: float = 2.0, follow_horizon: float = 200.0,
@@ -867,7 +876,7 @@ class GoalRecogniser:
                  maneuver_params: ManeuverParams | None = None, detector: ManeuverDetector | None = None):
         self.road_map = road_map
         self.params = params if params is not None else RecognitionParams()
-        self.maneuver_params = maneuver_params if maneuver_params is not None else recognition_maneuver_params()
+        self.maneuver_params = maneuver_params if maneuver_params is not None else self.params.maneuver_params()
         self.detector = detector if detector is not None else SimulatedManeuverDetector(self.params.detection)
         self.smoother = VelocitySmoother(self.params.smoother) if self.params.smooth else None
         n = self.params.max_cached_vehicles
