@@ -85,6 +85,8 @@ def children_with(marker: str) -> list[int]:
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\ninstance = [1]', "unknown key 'instance' (did you mean 'instances'?)"),
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\ninstances = {{start = 5, stop = 5}}', "instances: the range"),
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\ninstances = ["a"]', "instances: expected"),
+    (f'configs = ["{S2}"]\nplanners = ["cvel"]\ninstances = {{start = -1, stop = 2}}', "instances: must be >= 0, got -1"),
+    (f'configs = ["{S2}"]\nplanners = ["cvel"]\nseeds = [0, -2]', "seeds: must be >= 0, got -2"),
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\nmax_time = -1', "max_time: expected a number > 0"),
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\n[overrides]\nbridge.radius = 3', "unknown parameter 'bridge.radius'"),
     (f'configs = ["{S2}"]\nplanners = ["cvel"]\n[overrides]\nbridge.stuck_time = "soon"', "expected a number"),
@@ -163,6 +165,129 @@ def test_results_file_lines_repair_and_lock(tmp_path):
     (tmp_path / "other.csv").write_text("a,b\n1,2\n")
     with pytest.raises(ResultsError, match="not a sweep results file"):
         ResultsFile(tmp_path / "other.csv")
+
+
+def cli_sweep(*args, cwd: Path) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "igp2_sumo.cli", "sweep", *map(str, args)], cwd=cwd,
+                          capture_output=True, text=True, timeout=120)
+
+
+def assert_one_line_error(result: subprocess.CompletedProcess, *words: str) -> None:
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("igp2-sumo: error: "), result.stderr
+    for word in words:
+        assert word in lines[0], lines[0]
+
+
+@pytest.mark.parametrize("trailing_slash", [False, True])
+def test_out_naming_a_folder_is_one_line_and_leaves_no_files(tmp_path, trailing_slash):
+    toml = experiment(tmp_path)
+    (tmp_path / "results").mkdir()
+    before = sorted(tmp_path.rglob("*"))
+    out = "results/" if trailing_slash else "results"
+    result = cli_sweep(toml, "--out", out, cwd=tmp_path)
+    assert_one_line_error(result, "results", "is a folder", "t.csv")
+    assert sorted(tmp_path.rglob("*")) == before        # no results.lock, no CSV
+
+
+def test_a_malformed_scheduler_address_is_one_line(tmp_path):
+    pytest.importorskip("distributed")
+    toml = experiment(tmp_path)
+    result = cli_sweep(toml, "--scheduler", "foo:bar", "--out", tmp_path / "r.csv", cwd=tmp_path)
+    assert_one_line_error(result, "foo:bar", "tcp://HOST:PORT")
+    assert "Exception ignored" not in result.stderr
+    assert not (tmp_path / "r.csv").exists()
+
+
+def test_dry_run_creates_neither_the_csv_nor_its_lock(tmp_path):
+    toml = experiment(tmp_path)
+    result = cli_sweep(toml, "--out", tmp_path / "out" / "r.csv", "--dry-run", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "4 runs, 0 already in" in result.stderr and "4 to run (dry run)" in result.stderr
+    assert "s2 cvel i1 s0" in result.stderr
+    assert not (tmp_path / "out").exists()
+    # on an existing CSV the dry run counts its rows and leaves it as it was, a partial last line too
+    path = tmp_path / "r.csv"
+    row = {c: "" for c in RESULT_COLUMNS} | {"config": str(S2), "planner": "cvel", "instance": 1, "seed": 0,
+                                             "param_hash": load_experiment(toml).param_hash, "outcome": "reached"}
+    text = ",".join(RESULT_COLUMNS) + "\n" + format_row(row) + "t,s2"
+    path.write_text(text)
+    result = cli_sweep(toml, "--out", path, "--dry-run", cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert "4 runs, 1 already in" in result.stderr and "3 to run (dry run)" in result.stderr
+    assert path.read_text() == text
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.csv", "t.toml"]
+
+
+def test_a_second_sweep_through_a_symlink_to_the_same_csv_is_refused(tmp_path):
+    toml = experiment(tmp_path)
+    real = tmp_path / "data" / "r.csv"
+    real.parent.mkdir()
+    link = tmp_path / "link.csv"
+    link.symlink_to(real)
+    with ResultsFile(real):                  # a sweep writing to the file under its own name
+        result = cli_sweep(toml, "--out", link, cwd=tmp_path)
+    assert_one_line_error(result, "another sweep is writing to this file")
+    assert read_rows(real) == []
+
+
+SLOW_FACTORY = '''
+import time
+from igp2_sumo.experiments.run import default_agent_factory
+
+
+def make(*args):
+    time.sleep(4)                # the run stays in flight a while
+    return default_agent_factory()(*args)
+'''
+
+
+def _slow_sweep(tmp_path: Path, stderr) -> subprocess.Popen:
+    factory = tmp_path / "slow.py"
+    factory.write_text(SLOW_FACTORY)
+    toml = experiment(tmp_path, planners=("cvel",), instances="[1]")
+    return subprocess.Popen([sys.executable, "-m", "igp2_sumo.cli", "sweep", str(toml), "--workers", "1", "--out",
+                             str(tmp_path / "r.csv"), "--agent-factory", f"{factory}:make"], cwd=tmp_path,
+                            stdout=subprocess.DEVNULL, stderr=stderr)
+
+
+def test_the_progress_bar_moves_on_a_terminal_while_a_run_is_in_flight(tmp_path):
+    import fcntl
+    import pty
+    import struct
+    import termios
+
+    master, slave = pty.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 120, 0, 0))
+    process = _slow_sweep(tmp_path, slave)
+    os.close(slave)
+    output = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:          # EIO: the sweep closed the terminal
+            break
+        if not chunk:
+            break
+        output += chunk
+    os.close(master)
+    assert process.wait(timeout=120) == 0
+    frames = [f for f in output.decode(errors="replace").replace("\n", "\r").split("\r") if " done, " in f]
+    waiting = {f.split("elapsed ")[1].split(",")[0] for f in frames if "0/1 done, 0 failed, 1 left" in f}
+    assert len(waiting) >= 2, frames          # elapsed time moved before the run ended
+    assert any("1/1 done, 0 failed, 0 left" in f for f in frames), frames
+
+
+def test_the_progress_bar_off_a_terminal_is_whole_lines(tmp_path):
+    process = _slow_sweep(tmp_path, subprocess.PIPE)
+    _, err = process.communicate(timeout=120)
+    assert process.returncode == 0, err
+    text = err.decode()
+    assert "\r" not in text and "\x1b" not in text
+    lines = [line for line in text.splitlines() if " done, " in line]
+    assert "0/1 done, 0 failed, 1 left" in lines[0] and "1/1 done, 0 failed, 0 left" in lines[-1]
+    assert len(lines) == 2                     # a line at the start and one at the end, nothing between
 
 
 # -- local sweeps ----------------------------------------------------------------------------
