@@ -45,8 +45,9 @@ def leaves(obj, prefix=""):
 
 DEFAULTS = default_run_parameters()
 LEAVES = list(leaves(DEFAULTS))
-#: Keys whose values are not numbers or names and so have no range (IPOPT checks its options).
-FREE = {"planner.recognition.smoother.ipopt_options"}
+#: Keys whose values have no fixed range: IPOPT checks its options, and a vType id is checked
+#: against the run's route and additional files when the run starts.
+FREE = {"planner.recognition.smoother.ipopt_options", "bridge.sumo_vtype"}
 
 
 def _base_kind(kind):
