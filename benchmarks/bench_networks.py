@@ -203,6 +203,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, help="also write the table here (.csv, else markdown)")
     parser.add_argument("--artifacts", type=Path, default=ROOT / "results" / "foreign",
                         help="run folders (default results/foreign)")
+    parser.add_argument("--nets-dir", type=Path, default=make_corpus.NETS_DIR,
+                        help="where generated networks are built (default experiments/foreign/nets)")
     parser.add_argument("--wall-limit", type=float, default=None,
                         help="wall-clock limit per run [s] (default 10 x max-time + 60)")
     parser.add_argument("--from-csv", type=Path, metavar="CSV",
@@ -221,8 +223,8 @@ def main(argv: list[str] | None = None) -> int:
     nets = {}
     for entry in chosen:
         if isinstance(entry, make_corpus.GeneratedNet):
-            make_corpus.build(entry)
-        nets[entry.name] = make_corpus.net_path(entry)
+            make_corpus.build(entry, nets_dir=args.nets_dir)
+        nets[entry.name] = make_corpus.net_path(entry, args.nets_dir)
     # Route seed outermost: a benchmark stopped early still has every network's first routes.
     jobs = [Job(name, net, k, p) for k in range(1, args.routes + 1) for name, net in nets.items() for p in planners]
     wall_limit = args.wall_limit or 10.0 * args.max_time + 60.0

@@ -117,11 +117,11 @@ def sumo_home() -> Path:
     return Path(sumo.SUMO_HOME)
 
 
-def net_path(entry: BundledNet | GeneratedNet) -> Path:
-    """Where the entry's .net.xml is (bundled) or will be built (generated)."""
+def net_path(entry: BundledNet | GeneratedNet, nets_dir: Path = NETS_DIR) -> Path:
+    """Where the entry's .net.xml is (bundled) or will be built into `nets_dir` (generated)."""
     if isinstance(entry, BundledNet):
         return sumo_home() / entry.path
-    return NETS_DIR / f"{entry.name}.net.xml"
+    return Path(nets_dir) / f"{entry.name}.net.xml"
 
 
 def entries(only: list[str] | None = None) -> list[BundledNet | GeneratedNet]:
@@ -198,9 +198,9 @@ def _roundabout_plain(entry: GeneratedNet, nod: Path, edg: Path) -> None:
     edg.write_text("<edges>\n" + "".join(lines) + "</edges>\n")
 
 
-def build(entry: GeneratedNet, force: bool = False) -> Path:
-    """Build one generated network (if missing or forced); returns its path."""
-    out = net_path(entry)
+def build(entry: GeneratedNet, force: bool = False, nets_dir: Path = NETS_DIR) -> Path:
+    """Build one generated network into `nets_dir` (if missing or forced); returns its path."""
+    out = net_path(entry, nets_dir)
     if out.exists() and not force:
         return out
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -219,6 +219,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", nargs="+", metavar="NAME", help="only these corpus networks")
     parser.add_argument("--force", action="store_true", help="rebuild generated networks that exist")
+    parser.add_argument("--nets-dir", type=Path, default=NETS_DIR, help="where generated networks go")
     args = parser.parse_args(argv)
     try:
         chosen = entries(args.only)
@@ -228,11 +229,11 @@ def main(argv: list[str] | None = None) -> int:
     for entry in chosen:
         if isinstance(entry, GeneratedNet):
             try:
-                build(entry, force=args.force)
+                build(entry, force=args.force, nets_dir=args.nets_dir)
             except RuntimeError as exc:
                 print(f"make_corpus: {entry.name}: {exc}", file=sys.stderr)
                 return 1
-        path = net_path(entry)
+        path = net_path(entry, args.nets_dir)
         state = "ok" if path.exists() else "MISSING"
         print(f"{entry.name:22s} {state:7s} {path}")
     return 0
