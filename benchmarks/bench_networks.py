@@ -30,7 +30,7 @@ sys.path.insert(0, str(ROOT / "experiments" / "foreign"))
 import make_corpus  # noqa: E402  (the corpus lives beside its experiments, not in the package)
 
 COLUMNS = ("network", "route", "planner", "outcome", "reason", "driving_s", "plan_median_ms", "plan_p95_ms",
-           "plan_max_ms", "collision", "traceback", "wall_s")
+           "plan_max_ms", "collision", "hit", "traceback", "wall_s")
 
 
 @dataclass(frozen=True)
@@ -57,6 +57,7 @@ class Row:
     plan_p95_ms: float | None
     plan_max_ms: float | None
     collision: bool
+    hit: str
     traceback: bool
     wall_s: float
 
@@ -108,15 +109,25 @@ def run_job(job: Job, max_time: float, artifacts: Path, wall_limit: float) -> Ro
 
         return Row(job.network, job.route, job.planner, summary["outcome"], summary.get("failure_reason") or "",
                    summary.get("driving_time_s"), ms("median"), ms("p95"), ms("max"),
-                   bool(summary.get("collision")), traceback, round(wall, 1))
+                   bool(summary.get("collision")), _who_hit_whom(summary), traceback, round(wall, 1))
     if returncode is None:
         outcome, reason = "error", f"no summary after the wall-time limit of {wall_limit:g} s"
     elif "no route of at least" in stderr:
         outcome, reason = "no-route", _one_line(stderr, job.net).split(";")[0]
     else:
         outcome, reason = "error", _one_line(stderr, job.net) or f"exit code {returncode}, no summary.json"
-    return Row(job.network, job.route, job.planner, outcome, reason, None, None, None, None, False, traceback,
+    return Row(job.network, job.route, job.planner, outcome, reason, None, None, None, None, False, "", traceback,
                round(wall, 1))
+
+
+def _who_hit_whom(summary: dict) -> str:
+    """SUMO's record of the run's first collision, "collider>victim" with the ego as "ego"; "" if none."""
+    records = summary.get("collisions") or []
+    if not records:
+        return ""
+    ego = summary.get("ego_id", "ego")
+    first = records[0]
+    return ">".join("ego" if v == ego else str(v) for v in (first["collider"], first["victim"]))
 
 
 def _fmt(value) -> str:
@@ -146,7 +157,8 @@ def totals(rows: list[Row]) -> list[str]:
         lines.append(f"{planner}: reached {len(reached)}/{len(started)} started"
                      f" ({len(mine)} runs on {len({r.network for r in mine})} networks;"
                      f" not started: {len(mine) - len(started)})"
-                     f"{'; ' + others if others else ''}; collisions {sum(r.collision for r in mine)};"
+                     f"{'; ' + others if others else ''}; collisions {sum(r.collision for r in mine)}"
+                     f" (ego the collider in {sum(r.hit.startswith('ego>') for r in mine)});"
                      f" tracebacks {sum(r.traceback for r in mine)}{median_drive}")
     return lines
 
@@ -154,11 +166,11 @@ def totals(rows: list[Row]) -> list[str]:
 def markdown(rows: list[Row]) -> str:
     """The results table and totals as markdown."""
     head = ("network", "route", "planner", "outcome", "reason", "driving [s]", "plan median [ms]",
-            "plan p95 [ms]", "plan max [ms]", "collision", "traceback")
+            "plan p95 [ms]", "plan max [ms]", "collision (collider>victim)", "traceback")
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for r in sorted(rows, key=lambda r: (r.network, r.route, r.planner)):
         cells = (r.network, r.route, r.planner, r.outcome, r.reason.replace("|", "/"), r.driving_s, r.plan_median_ms,
-                 r.plan_p95_ms, r.plan_max_ms, r.collision, r.traceback)
+                 r.plan_p95_ms, r.plan_max_ms, r.hit or r.collision, r.traceback)
         lines.append("| " + " | ".join(_fmt(c) for c in cells) + " |")
     return "\n".join(lines) + "\n\n" + "\n".join(f"- {t}" for t in totals(rows)) + "\n"
 
@@ -184,7 +196,7 @@ def read_csv(path: Path) -> list[Row]:
     with path.open(newline="") as fh:
         return [Row(d["network"], int(d["route"]), d["planner"], d["outcome"], d["reason"], num(d["driving_s"]),
                     num(d["plan_median_ms"]), num(d["plan_p95_ms"]), num(d["plan_max_ms"]), d["collision"] == "True",
-                    d["traceback"] == "True", float(d["wall_s"])) for d in csv.DictReader(fh)]
+                    d.get("hit", ""), d["traceback"] == "True", float(d["wall_s"])) for d in csv.DictReader(fh)]
 
 
 def print_row(r: Row) -> None:
