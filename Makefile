@@ -7,7 +7,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed.stamp
 NETWORKS_NETC := $(wildcard networks/*/*.netccfg)
 
-.PHONY: run test networks gui bench sweep clean venv
+.PHONY: run test networks gui bench bench-networks sweep clean venv
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -32,6 +32,10 @@ gui: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run_all.py
+
+# IGP2 on the foreign-network corpus (experiments/foreign), 3 routes each; about an hour.
+bench-networks: $(STAMP)
+	$(BIN)/python benchmarks/bench_networks.py --planners igp2 --routes 3 --max-time 90 --out results/foreign_igp2.csv
 
 sweep: $(STAMP)
 	$(BIN)/igp2-sumo sweep experiments/smoke.toml --out results/smoke.csv --artifacts results/smoke
