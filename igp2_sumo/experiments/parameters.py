@@ -92,32 +92,27 @@ def parse_assignments(items: list[str] | tuple[str, ...]) -> dict[str, str]:
     return out
 
 
-def leaf_keys(params: Any, prefix: str = "") -> list[str]:
-    """Dotted names of every settable (non-dataclass) field under `params`."""
-    keys: list[str] = []
+def _fields(params: Any, prefix: str = ""):
+    """(dotted name, value, is a section) of every field under `params`, depth first."""
     if not dataclasses.is_dataclass(params):
-        return keys
+        return
     for f in dataclasses.fields(params):
         value = getattr(params, f.name)
         name = f"{prefix}{f.name}"
-        if dataclasses.is_dataclass(value) and not isinstance(value, type):
-            keys.extend(leaf_keys(value, name + "."))
-        else:
-            keys.append(name)
-    return keys
+        section = dataclasses.is_dataclass(value) and not isinstance(value, type)
+        yield name, value, section
+        if section:
+            yield from _fields(value, name + ".")
+
+
+def leaf_keys(params: Any, prefix: str = "") -> list[str]:
+    """Dotted names of every settable (non-dataclass) field under `params`."""
+    return [name for name, _, section in _fields(params, prefix) if not section]
 
 
 def section_names(params: Any, prefix: str = "") -> list[str]:
     """Dotted names of every nested dataclass section under `params`."""
-    names: list[str] = []
-    if not dataclasses.is_dataclass(params):
-        return names
-    for f in dataclasses.fields(params):
-        value = getattr(params, f.name)
-        if dataclasses.is_dataclass(value) and not isinstance(value, type):
-            names.append(prefix + f.name)
-            names.extend(section_names(value, prefix + f.name + "."))
-    return names
+    return [name for name, _, section in _fields(params, prefix) if section]
 
 
 def _resolve_path(params: Any, key: str) -> list[str]:

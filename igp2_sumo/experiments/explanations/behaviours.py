@@ -84,6 +84,21 @@ class BehaviourDetector:
         out.sort(key=lambda b: (b.end, b.start))
         return out
 
+    def _speed_change(self, t, v, i, j, sign, now, where) -> list[Behaviour]:
+        """The slowing (sign -1) or speeding up (+1) from sample i to j, extended to where it
+        levels out, when it is large enough in absolute and relative terms."""
+        p = self.params
+        while j + 1 < len(v) and sign * v[j + 1] > sign * v[j] + 1e-3:
+            j += 1
+        change = sign * (v[j] - v[i])
+        if not (change >= p.speed_change and change >= p.relative_change * max(v[i], v[j], 1e-6)):
+            return []
+        ago = now - t[j]
+        when = f"over the last {t[j] - t[i]:.1f} s" if ago < 0.5 else f"between t = {t[i]:.1f} and {t[j]:.1f} s"
+        kind, verb = ("slowing", "slowed") if sign < 0 else ("speeding_up", "sped up")
+        return [Behaviour(kind, float(t[i]), float(t[j]), f"{verb} from {v[i]:.1f} to {v[j]:.1f} m/s {when}{where}",
+                          {"from_speed": float(v[i]), "to_speed": float(v[j])})]
+
     def _speed_behaviours(self, t, v, agent, now, t_all, v_all) -> list[Behaviour]:
         p = self.params
         out: list[Behaviour] = []
@@ -106,30 +121,9 @@ class BehaviourDetector:
             if v[j] - v[i_min] > best_rise:
                 best_rise, rise = v[j] - v[i_min], (i_min, j)
         if drop is not None:
-            i, j = drop
-            # Extend to where the slowing bottoms out.
-            while j + 1 < len(v) and v[j + 1] < v[j] - 1e-3:
-                j += 1
-            change = v[i] - v[j]
-            if change >= p.speed_change and change >= p.relative_change * max(v[i], 1e-6):
-                ago = now - t[j]
-                when = f"over the last {t[j] - t[i]:.1f} s" if ago < 0.5 else \
-                    f"between t = {t[i]:.1f} and {t[j]:.1f} s"
-                out.append(Behaviour("slowing", float(t[i]), float(t[j]),
-                                     f"slowed from {v[i]:.1f} to {v[j]:.1f} m/s {when}{where}",
-                                     {"from_speed": float(v[i]), "to_speed": float(v[j])}))
+            out.extend(self._speed_change(t, v, *drop, -1.0, now, where))
         if rise is not None:
-            i, j = rise
-            while j + 1 < len(v) and v[j + 1] > v[j] + 1e-3:
-                j += 1
-            change = v[j] - v[i]
-            if change >= p.speed_change and change >= p.relative_change * max(v[j], 1e-6):
-                ago = now - t[j]
-                when = f"over the last {t[j] - t[i]:.1f} s" if ago < 0.5 else \
-                    f"between t = {t[i]:.1f} and {t[j]:.1f} s"
-                out.append(Behaviour("speeding_up", float(t[i]), float(t[j]),
-                                     f"sped up from {v[i]:.1f} to {v[j]:.1f} m/s {when}",
-                                     {"from_speed": float(v[i]), "to_speed": float(v[j])}))
+            out.extend(self._speed_change(t, v, *rise, 1.0, now, ""))
         if v[-1] < p.standstill_speed:
             k = len(v_all) - 1
             while k > 0 and v_all[k - 1] < p.standstill_speed:
