@@ -210,7 +210,8 @@ def test_dry_run_creates_neither_the_csv_nor_its_lock(tmp_path):
     # on an existing CSV the dry run counts its rows and leaves it as it was, a partial last line too
     path = tmp_path / "r.csv"
     row = {c: "" for c in RESULT_COLUMNS} | {"config": str(S2), "planner": "cvel", "instance": 1, "seed": 0,
-                                             "param_hash": load_experiment(toml).param_hash, "outcome": "reached"}
+                                             "param_hash": load_experiment(toml).param_hash, "outcome": "reached",
+                                                 "driving_time_s": 9.5, "collision": "false"}
     text = ",".join(RESULT_COLUMNS) + "\n" + format_row(row) + "t,s2"
     path.write_text(text)
     result = cli_sweep(toml, "--out", path, "--dry-run", cwd=tmp_path)
