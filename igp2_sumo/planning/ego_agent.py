@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import time as wallclock
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -166,9 +167,13 @@ class PlanningAgent:
             return None
         trajectory = None
         resume = self._resumable()       # a lane change under way carries on, as in the search
+        # A private context: maneuvers built from simulated states must not reach the executor's
+        # cache (keyed by rounded start states) nor its give-way monitors.
+        context = dataclasses.replace(self._execution_context, maneuver_cache=dict(self._execution_context.maneuver_cache),
+                                      _monitors={})
         for action in (self.executor.macro, *self.plan):
             try:
-                segment = simulate_macro(action, state, self._execution_context, self.params.mcts.dt, goal=self.goal,
+                segment = simulate_macro(action, state, context, self.params.mcts.dt, goal=self.goal,
                                          max_duration=max_duration, params=self.params.control,
                                          resume=resume[1] if resume and trajectory is None else None)
             except ManeuverNotApplicable:
