@@ -671,3 +671,19 @@ def test_a_car_changing_lanes_into_the_egos_lane_behind_it_is_not_the_egos_colli
     assert mcts._collision(traj, DrivingContext(m, others=v, horizon_steps=STEPS)) == counted
 
 AT_LINE_S2 = 42.5 - HALF - 0.35
+
+
+def test_the_reported_ego_path_leaves_the_executors_maneuvers_as_they_were(maps):
+    # The report's ego path is simulated ahead along the plan; maneuvers built from those
+    # simulated states must not enter the cache the executor builds its own maneuvers from
+    # (keyed by rounded start states), or the ego drives other paths than without the report.
+    m = maps["s2"]
+    frame = s2_frame(m)
+    with_path = make_ego_agent("cvel", m, frame.ego, S2_GOAL, seed=0)
+    report = with_path.replan(frame)
+    assert report.ego_trajectory is not None and len(report.plan) >= 1
+    without_path = make_ego_agent("cvel", m, frame.ego, S2_GOAL, seed=0)
+    without_path._planned_trajectory = lambda state, max_duration=20.0: None
+    without_path.replan(frame)
+    assert set(with_path._execution_context.maneuver_cache) == set(without_path._execution_context.maneuver_cache)
+    assert set(with_path._execution_context._monitors) == set(without_path._execution_context._monitors)
