@@ -71,6 +71,7 @@ def _random_route_instance(net: str, route_seed: int, out: str | None, planner: 
 
     from igp2_sumo.experiments.outputs import default_out_dir
     from igp2_sumo.experiments.town_routes import random_ego_route, write_town_instance
+    from igp2_sumo.planning.predictors import planner_label
 
     net_path = Path(net)
     road_map = RoadMap.from_sumo(net_path)
@@ -79,7 +80,8 @@ def _random_route_instance(net: str, route_seed: int, out: str | None, planner: 
         raise UserError(f"{net_path}: no route of at least 300 m through 3 junctions found for the ego; "
                         f"try another --route-seed or a larger network")
     name = net_path.name.removesuffix(".gz").removesuffix(".xml").removesuffix(".net")
-    out_dir = Path(out) if out else default_out_dir(Path(f"{name}-route{route_seed}.sumocfg"), planner, seed, None)
+    out_dir = Path(out) if out else default_out_dir(Path(f"{name}-route{route_seed}.sumocfg"), planner_label(planner), seed,
+                                                      None)
     out_dir.mkdir(parents=True, exist_ok=True)
     config = out_dir / f"{name}-route{route_seed}.sumocfg"
     write_town_instance(road_map, net_path, out_dir / f"{name}-route{route_seed}.rou.xml", config, edges,
@@ -151,7 +153,9 @@ def build_parser() -> argparse.ArgumentParser:
                      help="instead of a config: a random ego route of a few hundred metres on this network, "
                           "with ego-ring traffic and a rolling goal, run like a town instance")
     run.add_argument("--route-seed", type=int, default=0, help="with --net: seed of the random route (default 0)")
-    run.add_argument("--planner", default="igp2", help="igp2 (default), igp2-map, cvel, cvel-avg, cons, sh-cvel or sumo (SUMO's own driver)")
+    run.add_argument("--planner", default="igp2",
+                     help="igp2 (default), igp2-map, cvel, cvel-avg, cons, sh-cvel, sumo (SUMO's own driver), "
+                          "or your own: 'package.module:factory' or 'path/file.py:factory'")
     run.add_argument("--seed", type=int, default=0, help="random seed of SUMO and the planner (default 0)")
     run.add_argument("--instance", type=int, default=None,
                      help="random scenario instance K: departure offsets of +-10 m and speeds in [5, 10] m/s "

@@ -36,7 +36,7 @@ from igp2_sumo.experiments.run_hooks import RunContext, RunHooks, default_hooks
 from igp2_sumo.experiments.run_inputs import late_departure, non_negative_integer, route_gap
 from igp2_sumo.map import MapLoadError, RoadMap
 from igp2_sumo.map.sumo_config import config_instructions, read_sumocfg
-from igp2_sumo.planning.predictors import RUN_PLANNERS, SUMO_DRIVER
+from igp2_sumo.planning.predictors import RUN_PLANNERS, SUMO_DRIVER, is_plugin_planner, planner_label
 from igp2_sumo.sumo.ego_ring_traffic import EgoRingTraffic, traffic_settings_for_config
 from igp2_sumo.sumo.episode import EndRules, Episode, EpisodeError, EpisodeRecord
 from igp2_sumo.sumo.scenario import ScenarioError, load_scenario, write_instance
@@ -55,6 +55,10 @@ AgentFactory = Callable[..., Any]
 
 class RunInputError(Exception):
     """The run cannot start: bad config, files, scenario, parameters or planner (one line)."""
+
+
+class AgentFactoryError(RunInputError):
+    """A planner's factory raised, or returned something that cannot drive (no `step`); one line."""
 
 
 @dataclass(frozen=True)
@@ -106,12 +110,12 @@ def load_agent_factory(spec: str) -> AgentFactory:
     """A factory named 'package.module:function' or 'path/to/file.py:function'."""
     target, sep, name = spec.rpartition(":")
     if not sep or not target or not name:
-        raise RunInputError(f"agent factory must be 'module:function' or 'file.py:function', got {spec!r}")
+        raise RunInputError(f"a planner factory must be 'module:function' or 'file.py:function', got {spec!r}")
     try:
         if target.endswith(".py"):
             path = Path(target)
             if not path.exists():
-                raise RunInputError(f"{path}: agent factory file not found")
+                raise RunInputError(f"{path}: planner factory file not found ({spec!r})")
             module_spec = importlib.util.spec_from_file_location(f"_igp2_agent_{path.stem}", path)
             module = importlib.util.module_from_spec(module_spec)
             sys.modules[module_spec.name] = module
@@ -121,11 +125,28 @@ def load_agent_factory(spec: str) -> AgentFactory:
     except RunInputError:
         raise
     except Exception as exc:
-        raise RunInputError(f"cannot import agent factory {spec!r}: {type(exc).__name__}: {exc}") from None
+        raise RunInputError(f"cannot import planner factory {spec!r}: {_one_line(exc)}") from None
     factory = getattr(module, name, None)
     if not callable(factory):
-        raise RunInputError(f"agent factory {spec!r}: {target} has no function {name!r}")
-    return factory
+        raise RunInputError(f"planner factory {spec!r}: {target} has no function {name!r}")
+    return checked_factory(factory, spec)
+
+
+def checked_factory(factory: AgentFactory, spec: str) -> AgentFactory:
+    """`factory`, raising AgentFactoryError (naming `spec`) when it raises or returns no EgoAgent."""
+
+    def make(*args, **kwargs):
+        try:
+            agent = factory(*args, **kwargs)
+        except Exception as exc:
+            raise AgentFactoryError(f"planner factory {spec!r} raised {_one_line(exc)}; fix the factory "
+                                    f"(signature: factory(planner, road_map, ego_state, goal, params, seed))") from None
+        if not callable(getattr(agent, "step", None)):
+            raise AgentFactoryError(f"planner factory {spec!r} returned {type(agent).__name__}, which has no "
+                                    f"step(frame, dt) method; return an EgoAgent (igp2_sumo.core.ego)")
+        return agent
+
+    return make
 
 
 # -- helpers --------------------------------------------------------------------------------
@@ -145,8 +166,9 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
     unless `explanations` is False.
     """
     wall_start = time.perf_counter()
-    if planner not in PLANNERS:
-        raise RunInputError(f"unknown planner {planner!r} (choose from {', '.join(PLANNERS)})")
+    if planner not in PLANNERS and not is_plugin_planner(planner):
+        raise RunInputError(f"unknown planner {planner!r} (choose from {', '.join(PLANNERS)}, or your own "
+                            f"as 'package.module:factory' or 'path/file.py:factory')")
     for value, what in ((seed, "the seed (--seed)"), (instance or 0, "the instance (--instance)")):
         if (problem := non_negative_integer(value, what)) is not None:
             raise RunInputError(problem)
@@ -174,7 +196,10 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
     if (problem := route_gap(road_map, scenario, trees)) is not None:
         raise RunInputError(problem)
     events = _load_events(config.path)
-    factory = agent_factory or default_agent_factory()
+    if agent_factory is not None:
+        factory = agent_factory
+    else:
+        factory = load_agent_factory(planner) if is_plugin_planner(planner) else default_agent_factory()
 
     limit = float(max_time) if max_time is not None else (
         config.end - config.begin if config.end is not None else DEFAULT_MAX_TIME)
@@ -186,7 +211,7 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
     if (problem := late_departure(scenario, end_of_run, limit_source)) is not None:
         raise RunInputError(problem)
 
-    out = Path(out_dir) if out_dir is not None else default_out_dir(config.path, planner, seed, instance)
+    out = Path(out_dir) if out_dir is not None else default_out_dir(config.path, planner_label(planner), seed, instance)
     out.mkdir(parents=True, exist_ok=True)
     run_hooks = RunHooks([*default_hooks(out, explanations), *(hooks or ())])
     handler = logging.FileHandler(out / "run.log", mode="w")
@@ -220,7 +245,7 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
             progress = episode.record
             try:
                 _drive(episode, params, planner, seed, factory, steps_csv, goals_csv, run_hooks, out)
-            except EpisodeError as exc:     # bad input SUMO's own files reveal (an unknown vType)
+            except (EpisodeError, AgentFactoryError) as exc:   # bad input SUMO's files reveal, a broken factory
                 start_error = RunInputError(str(exc))
                 progress.end("error", str(exc))
     except KeyboardInterrupt:

@@ -28,6 +28,7 @@ from tqdm import tqdm
 from igp2_sumo.experiments.executors import (DEFAULT_TIMEOUT, DaskExecutor, Executor, LocalExecutor, RunSpec,
                                              check_scheduler_address)
 from igp2_sumo.experiments.results import ResultsError, ResultsFile, read_rows, row_key, run_dir_name
+from igp2_sumo.planning.predictors import planner_label
 
 #: Top-level keys of an experiment file.
 EXPERIMENT_KEYS = ("name", "description", "configs", "planners", "instances", "seeds", "max_time", "timeout",
@@ -54,6 +55,7 @@ class Experiment:
     description: str = ""
     param_hash: str = ""
     scenarios: tuple[tuple[str, str], ...] = ()   # (config, scenario) where the file names the scenario
+    factories: tuple[tuple[str, str], ...] = ()   # (plugin planner as named, its factory with the file's path resolved)
 
     @property
     def folder(self) -> Path:
@@ -64,6 +66,7 @@ class Experiment:
         """Every run of the grid, instance-major (a partial sweep covers every cell evenly), no duplicates."""
         specs: dict[tuple, RunSpec] = {}
         labels = unique_scenario_names(self.configs, dict(self.scenarios))
+        factories = dict(self.factories)
         for instance in self.instances:
             for seed in self.seeds:
                 for config in self.configs:
@@ -72,13 +75,13 @@ class Experiment:
                         folder = None
                         if artifacts is not None:
                             folder = str(Path(artifacts).resolve() /
-                                         run_dir_name(scenario, planner, instance, seed, self.param_hash))
+                                         run_dir_name(scenario, planner_label(planner), instance, seed, self.param_hash))
                         spec = RunSpec(experiment=self.name, config=config,
                                        config_path=str((self.folder / config).resolve()), scenario=scenario,
                                        planner=planner, instance=instance, seed=seed, param_hash=self.param_hash,
                                        overrides=self.overrides, max_time=self.max_time,
                                        timeout=float(timeout if timeout is not None else self.timeout),
-                                       artifacts=folder, agent_factory=agent_factory)
+                                       artifacts=folder, agent_factory=factories.get(planner, agent_factory))
                         specs.setdefault(spec.key, spec)
         return list(specs.values())
 
@@ -252,10 +255,22 @@ def _positive(path: Path, key: str, value: Any) -> float | None:
     return float(value)
 
 
+def _plugin_factory(path: Path, planner: str) -> str:
+    """A plugin planner's factory with a file relative to the experiment's folder made absolute;
+    imported once here so that a broken one is an error before any run starts."""
+    from igp2_sumo.experiments.run import RunInputError, load_agent_factory
+
+    target, _, function = planner.rpartition(":")
+    spec = f"{(path.parent / target).resolve()}:{function}" if target.endswith(".py") else planner
+    try:
+        load_agent_factory(spec)
+    except RunInputError as exc:
+        raise _fail(path, f"planners: {exc}") from None
+    return spec
+
+
 def load_experiment(path) -> Experiment:
     """Read and check an experiment file; ExperimentError names the file and the problem."""
-    from igp2_sumo.experiments.run import PLANNERS
-
     path = Path(path)
     try:
         with open(path, "rb") as handle:
@@ -268,7 +283,15 @@ def load_experiment(path) -> Experiment:
         raise _fail(path, f"not valid TOML: {exc}") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise _fail(path, f"cannot read: {exc}") from None
-    path = path.resolve()
+    return experiment_from_data(data, path)
+
+
+def experiment_from_data(data: dict, path) -> Experiment:
+    """Check an experiment's keys as read from `path` (its folder anchors relative configs)."""
+    from igp2_sumo.experiments.run import PLANNERS
+    from igp2_sumo.planning.predictors import is_plugin_planner
+
+    path = Path(path).resolve()
     unknown = [k for k in data if k not in EXPERIMENT_KEYS]
     if unknown:
         close = difflib.get_close_matches(unknown[0], EXPERIMENT_KEYS, n=1)
@@ -285,9 +308,15 @@ def load_experiment(path) -> Experiment:
         planners = [planners]
     if not isinstance(planners, list) or not planners:
         raise _fail(path, "planners: expected a non-empty list of planner names")
+    factories = {}
     for planner in planners:
-        if planner not in PLANNERS:
-            raise _fail(path, f"planners: unknown planner {planner!r} (choose from {', '.join(PLANNERS)})")
+        if not isinstance(planner, str):
+            raise _fail(path, f"planners: expected planner names, got {planner!r}")
+        if is_plugin_planner(planner):
+            factories[planner] = _plugin_factory(path, planner)
+        elif planner not in PLANNERS:
+            raise _fail(path, f"planners: unknown planner {planner!r} (choose from {', '.join(PLANNERS)}, or "
+                              f"your own as 'package.module:factory' or 'path/file.py:factory')")
     overrides_table = data.get("overrides", {})
     if not isinstance(overrides_table, dict):
         raise _fail(path, "overrides: expected a table of section.key = value")
@@ -309,7 +338,8 @@ def load_experiment(path) -> Experiment:
                       instances=_int_list(path, "instances", data.get("instances"), (0,)),
                       seeds=_int_list(path, "seeds", data.get("seeds"), (0,)),
                       overrides=tuple(overrides.items()), max_time=max_time, timeout=timeout,
-                      description=description, param_hash=parameter_hash(canonical, max_time))
+                      description=description, param_hash=parameter_hash(canonical, max_time),
+                      factories=tuple(factories.items()))
 
 
 # -- progress --------------------------------------------------------------------------------
@@ -445,9 +475,11 @@ def make_executor(workers: int | None = None, scheduler: str | None = None) -> E
 def run_sweep(experiment_path, out=None, artifacts=None, workers: int | None = None, scheduler: str | None = None,
               timeout: float | None = None, retry_errors: bool = False, agent_factory: str | None = None,
               dry_run: bool = False, stream: TextIO | None = None, progress: bool = True) -> SweepResult:
-    """Run the experiment's runs that results.csv does not hold yet; rows are appended as runs end."""
+    """Run the experiment's runs that results.csv does not hold yet; rows are appended as runs end.
+
+    `experiment_path` is an experiment file or an Experiment already loaded."""
     stream = stream or sys.stderr
-    experiment = load_experiment(experiment_path)
+    experiment = experiment_path if isinstance(experiment_path, Experiment) else load_experiment(experiment_path)
     if agent_factory:
         target, sep, function = agent_factory.rpartition(":")
         if sep and target.endswith(".py"):   # the runs may start in another folder (Dask workers)

@@ -35,6 +35,16 @@ SUMO_DRIVER = "sumo"
 RUN_PLANNERS = (*PLANNERS, SUMO_DRIVER)
 
 
+def is_plugin_planner(name: str) -> bool:
+    """A planner named by its factory: 'package.module:function' or 'path/to/file.py:function'."""
+    return ":" in name
+
+
+def planner_label(name: str) -> str:
+    """The planner's name as a file-name part: a plugin's '/', ':' and other signs become '-'."""
+    return "".join(ch if ch.isalnum() or ch in "-_." else "-" for ch in name)
+
+
 @dataclass(frozen=True, eq=False)
 class Hypothesis:
     """One possible future of one vehicle, sampled on the grid: weight, goal and maneuver names."""
