@@ -91,7 +91,7 @@ def no_step(planner, road_map, ego_state, goal, params, seed):
 
 
 @pytest.mark.parametrize("name, message", [
-    ("raises", "planner factory '{spec}' raised ValueError: this planner needs a map of two lines"),
+    ("raises", "ValueError: this planner needs a map of two lines, raised by planner factory '{spec}'"),
     ("no_step", "planner factory '{spec}' returned NoStep, which has no step(frame, dt) method"),
     ("missing", "planner factory '{spec}': {path} has no function 'missing'"),
 ])

@@ -139,7 +139,7 @@ def checked_factory(factory: AgentFactory, spec: str) -> AgentFactory:
         try:
             agent = factory(*args, **kwargs)
         except Exception as exc:
-            raise AgentFactoryError(f"planner factory {spec!r} raised {_one_line(exc)}; fix the factory "
+            raise AgentFactoryError(f"{_one_line(exc)}, raised by planner factory {spec!r}; fix the factory "
                                     f"(signature: factory(planner, road_map, ego_state, goal, params, seed))") from None
         if not callable(getattr(agent, "step", None)):
             raise AgentFactoryError(f"planner factory {spec!r} returned {type(agent).__name__}, which has no "
