@@ -157,7 +157,7 @@ def sweep(experiment: str | os.PathLike | Mapping[str, Any], workers: int | None
     """Run an experiment's grid as `igp2-sumo sweep` does; each run is its own process.
 
     `experiment`: an experiment TOML file, or a dict with the same keys (configs relative to
-    the current folder). `workers`: local worker processes (default: the number of cores).
+    the current folder; `name` defaults to "experiment"). `workers`: local worker processes (default: the number of cores).
     `out`: the results CSV (default results/<name>.csv); runs already in it are skipped.
     `timeout`: wall-clock limit [s] per run (default: the experiment's, else 600 s).
     """
@@ -167,7 +167,8 @@ def sweep(experiment: str | os.PathLike | Mapping[str, Any], workers: int | None
 
     try:
         if isinstance(experiment, Mapping):
-            loaded = experiment_from_data(dict(experiment), Path.cwd() / "experiment (dict)")
+            data = {"name": "experiment", **experiment}    # results/experiment.csv unless named
+            loaded = experiment_from_data(data, Path.cwd() / "experiment (dict)")
         else:
             loaded = load_experiment(experiment)
         with open(os.devnull, "w") as quiet:
