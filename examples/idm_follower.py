@@ -1,4 +1,6 @@
-"""A plain IDM lane follower as a plug-in planner: `igp2-sumo run CONFIG --planner examples/idm_follower.py:make_planner`.
+"""A plain IDM lane follower as a plug-in planner.
+
+    igp2-sumo run CONFIG --planner examples/idm_follower.py:make_planner
 
 It follows the lanes from its start lane towards the goal through junction connections only
 and never changes lanes (if the goal is not reachable without a lane change it follows its
@@ -11,6 +13,7 @@ public API only: `igp2_sumo` (Frame, AgentState, EgoCommand, PlanningReport) and
 
 from __future__ import annotations
 
+import heapq
 import math
 import time
 from dataclasses import dataclass
@@ -55,12 +58,15 @@ def idm_acceleration(speed: float, desired: float, gap: float | None, closing: f
 def lanes_without_lane_changes(road_map: RoadMap, start: Lane, goal, horizon: float = 300.0) -> list[Lane]:
     """The shortest lane sequence from `start` to the goal through junction connections only; if
     the goal cannot be reached that way, `start` and the straightest successors for `horizon` [m]."""
-    targets = {lane.id for lane in road_map.lanes_at(goal.point, max_distance=max(float(getattr(goal, "radius", 3.5)), 0.5))}
-    best, parent, queue = {start.id: 0.0}, {start.id: None}, [(0.0, start)]
+    reach = max(float(getattr(goal, "radius", 3.5)), 0.5)      # [m] a box goal has no radius
+    targets = {lane.id for lane in road_map.lanes_at(goal.point, max_distance=reach)}
+    best, parent, queue = {start.id: 0.0}, {start.id: None}, [(0.0, start.id)]
     lanes_by_id = {start.id: start}
-    while queue:
-        queue.sort(key=lambda item: item[0])
-        cost, lane = queue.pop(0)
+    while queue:                                     # Dijkstra over lengths [m]
+        cost, lane_id = heapq.heappop(queue)
+        lane = lanes_by_id[lane_id]
+        if cost > best[lane_id]:
+            continue
         if lane.id in targets:
             path = [lane]
             while parent[path[-1].id] is not None:
@@ -70,7 +76,7 @@ def lanes_without_lane_changes(road_map: RoadMap, start: Lane, goal, horizon: fl
             new = cost + lane.length
             if new < best.get(nxt.id, math.inf):
                 best[nxt.id], parent[nxt.id], lanes_by_id[nxt.id] = new, lane.id, nxt
-                queue.append((new, nxt))
+                heapq.heappush(queue, (new, nxt.id))
     path, travelled = [start], start.length
     while travelled < horizon and path[-1].next_lanes:
         here = path[-1]

@@ -157,7 +157,8 @@ def sweep(experiment: str | os.PathLike | Mapping[str, Any], workers: int | None
     """Run an experiment's grid as `igp2-sumo sweep` does; each run is its own process.
 
     `experiment`: an experiment TOML file, or a dict with the same keys (configs relative to
-    the current folder; `name` defaults to "experiment"). `workers`: local worker processes (default: the number of cores).
+    the current folder; `name` defaults to "experiment").
+    `workers`: local worker processes (default: the number of cores).
     `out`: the results CSV (default results/<name>.csv); runs already in it are skipped.
     `timeout`: wall-clock limit [s] per run (default: the experiment's, else 600 s).
     """

@@ -80,8 +80,8 @@ def _random_route_instance(net: str, route_seed: int, out: str | None, planner: 
         raise UserError(f"{net_path}: no route of at least 300 m through 3 junctions found for the ego; "
                         f"try another --route-seed or a larger network")
     name = net_path.name.removesuffix(".gz").removesuffix(".xml").removesuffix(".net")
-    out_dir = Path(out) if out else default_out_dir(Path(f"{name}-route{route_seed}.sumocfg"), planner_label(planner), seed,
-                                                      None)
+    label = planner_label(planner)
+    out_dir = Path(out) if out else default_out_dir(Path(f"{name}-route{route_seed}.sumocfg"), label, seed, None)
     out_dir.mkdir(parents=True, exist_ok=True)
     config = out_dir / f"{name}-route{route_seed}.sumocfg"
     write_town_instance(road_map, net_path, out_dir / f"{name}-route{route_seed}.rou.xml", config, edges,

@@ -74,8 +74,8 @@ class Experiment:
                     for planner in self.planners:
                         folder = None
                         if artifacts is not None:
-                            folder = str(Path(artifacts).resolve() /
-                                         run_dir_name(scenario, planner_label(planner), instance, seed, self.param_hash))
+                            name = run_dir_name(scenario, planner_label(planner), instance, seed, self.param_hash)
+                            folder = str(Path(artifacts).resolve() / name)
                         spec = RunSpec(experiment=self.name, config=config,
                                        config_path=str((self.folder / config).resolve()), scenario=scenario,
                                        planner=planner, instance=instance, seed=seed, param_hash=self.param_hash,
