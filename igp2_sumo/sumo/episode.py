@@ -171,7 +171,7 @@ class Episode:
     `release` it to SUMO; `record` says how it went."""
 
     def __init__(self, session: SumoSession, road_map: RoadMap, scenario, rules: EndRules,
-                 observation_radius: float, truth_params, events=None):
+                 observation_radius: float, truth_params, events=None, line_of_sight=None):
         self.session = session
         self.sim = session.sim
         self.road_map = road_map
@@ -182,6 +182,7 @@ class Episode:
         self.observation_radius = observation_radius
         self.truth_params = truth_params
         self.events = events
+        self.line_of_sight = line_of_sight      # a sumo.line_of_sight.LineOfSight sensor, or None
         self.dt = session.step_length
         self.record = EpisodeRecord()
         self.controller = EgoController(self.sim, road_map, self.ego_id, session.exceptions)
@@ -218,7 +219,7 @@ class Episode:
                 self._set_vtype(vtype)
             record.sumo_driver = {"vtype": self.sim.vehicle.getTypeID(self.ego_id)}
         self.observer = Observer(self.sim, self.road_map, self.ego_id, self.observation_radius, self.truth_params,
-                                 self.dt)
+                                 self.dt, getattr(self.events, "hidden", ()), self.line_of_sight)
         self.observer.subscribe()
         self.observer.read()
         return controller.initial_state(now)

@@ -15,12 +15,17 @@ it is on a lane and from a plain subscription otherwise.
 Conversion: heading = radians(90 - angle) wrapped to (-pi, pi]; centre = front - (length /
 2)(cos h, sin h). Histories start at first sighting; re-entering the radius after an absence
 records a gap; arrived vehicles are dropped.
+Occlusion: vehicles in `hidden` (a live set, e.g. the scenario events' scripted hiding) and,
+with a line-of-sight sensor, vehicles whose outline the ego cannot see enough of are left out
+of the frames (kept in `unseen` for the GUI); when they are seen again their history has a gap.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Collection
+
 import numpy as np
 
 from igp2_sumo.core.observation import Frame, History, ManeuverKind, ObservedAgent
@@ -201,7 +206,8 @@ class Observer:
     """Reads the ego's surroundings from SUMO every step and keeps per-vehicle histories."""
 
     def __init__(self, sim, road_map: RoadMap, ego_id: str, radius: float = 50.0,
-                 truth_params: ManeuverTruthParams = ManeuverTruthParams(), step_length: float = 0.1):
+                 truth_params: ManeuverTruthParams = ManeuverTruthParams(), step_length: float = 0.1,
+                 hidden: Collection[str] = (), line_of_sight=None):
         self.sim = sim
         self.road_map = road_map
         self.ego_id = ego_id
@@ -218,6 +224,10 @@ class Observer:
         self._signals: dict[str, str] = {}
         self._tls_positions: list[tuple[str, tuple[float, float]]] | None = None
         self.ego_sample: VehicleSample | None = None
+        self.hidden = hidden                # vehicle ids left out of the frames (scripted occlusion)
+        self.line_of_sight = line_of_sight  # a line_of_sight.LineOfSight, or None: everything in the radius
+        #: This step's vehicles in the radius that the ego cannot see (id -> subscription values).
+        self.unseen: dict[str, dict] = {}
         #: Whether SUMO reported the ego as arrived (the end of its SUMO route) in the last read.
         self.ego_arrived = False
 
@@ -229,6 +239,8 @@ class Observer:
         self.sim.poi.subscribeContext(OBSERVER_POI, CMD_GET_VEHICLE_VARIABLE, self.radius, list(SUBSCRIBED))
         self.sim.vehicle.subscribe(self.ego_id, list(SUBSCRIBED))
         self._ego_size = (float(self.sim.vehicle.getLength(self.ego_id)), float(self.sim.vehicle.getWidth(self.ego_id)))
+        if self.line_of_sight is not None:
+            self.line_of_sight.read_occluders(self.sim)
 
     def move_to(self, x: float, y: float) -> None:
         """Centre the observation [m] on where the ego's front will be after the next step."""
@@ -256,7 +268,19 @@ class Observer:
             self.ego_sample = VehicleSample.from_results(ego_id, ego_values, *self._ego_size)
         else:
             self.ego_sample = None
+        if self.unseen:
+            self.unseen = {}
+        if results and (self.hidden or self.line_of_sight is not None):
+            self._occlude(results, ego_values)
         return self.ego_sample is not None
+
+    def _occlude(self, results: dict[str, dict], ego_values) -> None:
+        """Move the vehicles the ego cannot see from this step's results to `unseen`."""
+        unseen = [vid for vid in self.hidden if vid in results]
+        if self.line_of_sight is not None and ego_values:
+            sample = self.ego_sample
+            unseen += self.line_of_sight.unseen(sample.centre, results, self._size)
+        self.unseen = {vid: results.pop(vid) for vid in unseen if vid in results}
 
     @property
     def samples(self) -> dict[str, VehicleSample]:

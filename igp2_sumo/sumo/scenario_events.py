@@ -34,6 +34,12 @@ Each ``<event>`` fires at most once. Attributes:
     ``remove``          (no parameters) -> ``vehicle.remove``: the vehicle leaves the
                         simulation (for the ego this ends the run with outcome "error",
                         see igp2_sumo.experiments.run)
+    ``hide``            scripted occlusion (paper, Section IV-C): the ego's observer leaves
+                        the vehicle out of its frames (SUMO still drives it). With
+                        ``duration`` (s): for that long; with ``maneuver="lane_change"``:
+                        from the first step of the next lane change (lateral speed not 0)
+                        to its last; with neither: until a ``show`` event.
+    ``show``            (no parameters) ends the vehicle's hiding.
 
 How a SUMO configuration names its event file: an XML processing instruction before the
 root element, ``<?igp2-events href="../routes/s3_irrational.events.xml"?>``, with ``href``
@@ -71,10 +77,19 @@ ACTIONS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "setSpeedMode": (("mode",), ()),
     "setLaneChangeMode": (("mode",), ()),
     "remove": ((), ()),
+    "hide": ((), ("duration", "maneuver")),
+    "show": ((), ()),
 }
 
+#: Maneuvers a ``hide`` event can cover.
+HIDE_MANEUVERS = ("lane_change",)
+
+#: [m/s] |lateral speed| above which a vehicle counts as changing lanes (SUMO's continuous
+#: lane change moves at lane width / lanechange.duration, about 1.6 m/s).
+LANE_CHANGE_SPEED = 1e-3
+
 _TRIGGER_ATTRS = ("vehicle", "edge", "pos", "time", "delay", "action", "id")
-_PARAM_ATTRS = ("speed", "duration", "lane", "mode")
+_PARAM_ATTRS = ("speed", "duration", "lane", "mode", "maneuver")
 PI_TARGET = "igp2-events"
 
 
@@ -92,6 +107,7 @@ class ScenarioEvent:
     duration: float | None = None
     lane: int | None = None
     mode: int | None = None
+    maneuver: str | None = None     # hide: the maneuver whose duration the hiding covers
     name: str = ""  # optional id attribute, for logs
 
     def describe(self) -> str:
@@ -176,6 +192,7 @@ def load_events(path: str | Path) -> list[ScenarioEvent]:
             "duration": _num(path, where, elem, "duration", float),
             "lane": _num(path, where, elem, "lane", int),
             "mode": _num(path, where, elem, "mode", int),
+            "maneuver": (elem.get("maneuver") or "").strip() or None,
         }
         required, optional = ACTIONS[action]
         for key in required:
@@ -190,6 +207,10 @@ def load_events(path: str | Path) -> list[ScenarioEvent]:
             raise _fail(path, f"{where}: 'lane' must be >= 0")
         if params["speed"] is not None and params["speed"] < 0 and params["speed"] != -1:
             raise _fail(path, f"{where}: 'speed' must be >= 0 or -1 (hand back to SUMO)")
+        if params["maneuver"] is not None and params["maneuver"] not in HIDE_MANEUVERS:
+            raise _fail(path, f"{where}: maneuver {params['maneuver']!r} is not one of {', '.join(HIDE_MANEUVERS)}")
+        if params["maneuver"] is not None and params["duration"] is not None:
+            raise _fail(path, f"{where}: hide takes 'duration' or 'maneuver', not both")
         if action == "slowDown" and params["speed"] is not None and params["speed"] < 0:
             raise _fail(path, f"{where}: slowDown needs a 'speed' >= 0")
 
@@ -244,19 +265,29 @@ class ScenarioEventRunner:
         self._pending: list[int] = list(range(len(self.events)))
         self._triggered_at: dict[int, float] = {}
         self.fired: list[tuple[float, ScenarioEvent]] = []
+        #: Vehicles the ego cannot see now (hide events); the observer leaves them out.
+        self.hidden: set[str] = set()
+        self._hide_until: dict[str, float] = {}       # vehicle -> end of a timed hiding [s]
+        self._hide_maneuver: dict[str, bool] = {}     # vehicle -> its hidden lane change has begun
 
     @property
     def done(self) -> bool:
-        return not self._pending
+        return not self._pending and not self.hidden and not self._hide_maneuver
 
     def reset(self) -> None:
         self._pending = list(range(len(self.events)))
         self._triggered_at.clear()
         self.fired.clear()
+        self.hidden.clear()
+        self._hide_until.clear()
+        self._hide_maneuver.clear()
 
     def step(self, sim: Any) -> list[ScenarioEvent]:
-        """Check triggers and apply due actions; return the events fired this call."""
+        """Check triggers and apply due actions; return the events fired this call. Then
+        update the hiding windows (`hidden`) for this step."""
         if not self._pending:
+            if self.hidden or self._hide_maneuver:
+                self._update_hidden(sim, float(sim.simulation.getTime()), None)
             return []
         now = float(sim.simulation.getTime())
         present = set(sim.vehicle.getIDList())
@@ -272,13 +303,57 @@ class ScenarioEventRunner:
                 self._triggered_at[idx] = now
             start = self._triggered_at.get(idx)
             if start is not None and now >= start + ev.delay - 1e-9:
-                self._apply(sim, ev)
+                if ev.action in ("hide", "show"):
+                    self._occlude(ev, now)
+                else:
+                    self._apply(sim, ev)
                 self.fired.append((now, ev))
                 fired_now.append(ev)
             else:
                 still.append(idx)
         self._pending = still
+        if self.hidden or self._hide_maneuver:
+            self._update_hidden(sim, now, present)
         return fired_now
+
+    def _occlude(self, ev: ScenarioEvent, now: float) -> None:
+        """Start or end a vehicle's hiding."""
+        vid = ev.vehicle
+        self._hide_until.pop(vid, None)
+        self._hide_maneuver.pop(vid, None)
+        self.hidden.discard(vid)
+        if ev.action == "show":
+            return
+        if ev.maneuver is not None:
+            self._hide_maneuver[vid] = False        # hidden once the lane change begins
+            return
+        self.hidden.add(vid)
+        if ev.duration is not None:
+            self._hide_until[vid] = now + ev.duration
+
+    def _update_hidden(self, sim: Any, now: float, present: set[str] | None) -> None:
+        """This step's hidden set: timed hidings that are over and vehicles that left end;
+        a maneuver hiding covers the steps with a lateral speed, from the first to the last."""
+        if present is None:
+            present = set(sim.vehicle.getIDList())
+        for vid, end in list(self._hide_until.items()):
+            if now >= end - 1e-9 or vid not in present:
+                del self._hide_until[vid]
+                self.hidden.discard(vid)
+        for vid, begun in list(self._hide_maneuver.items()):
+            if vid not in present:
+                del self._hide_maneuver[vid]
+                self.hidden.discard(vid)
+                continue
+            moving = abs(sim.vehicle.getLateralSpeed(vid)) > LANE_CHANGE_SPEED
+            if moving:
+                self._hide_maneuver[vid] = True
+                self.hidden.add(vid)
+            elif begun:                             # the lane change is over: seen again
+                del self._hide_maneuver[vid]
+                self.hidden.discard(vid)
+        for vid in [v for v in self.hidden if v not in present]:
+            self.hidden.discard(vid)
 
     @staticmethod
     def _condition(sim: Any, ev: ScenarioEvent, now: float, where: dict | None = None) -> bool:
