@@ -9,6 +9,7 @@ the two are compared. Printed per run: the bridge's and SUMO's time per step [us
 ratio (target <= 1 on S1-S4), medians over the repetitions.
 
     python benchmarks/bench_bridge.py [--runs s1 s2 s3 s4] [--repeat 5] [--baseline REV|DIR] [--max-time S]
+                                      [--set bridge.occlusion=line_of_sight ...]
 
 The machine may be shared: the ratio of two times measured in the same process moves much
 less than either time.
@@ -29,19 +30,20 @@ from code_trees import ROOT, code_trees, tree_env
 RATIO_TARGET = 1.0
 
 
-def child(config: str, out: Path, max_time: float | None) -> None:
+def child(config: str, out: Path, max_time: float | None, overrides: dict[str, str] | None = None) -> None:
     """One igp2 episode; prints its summary's timing (ms per step) as one JSON line."""
     from igp2_sumo.experiments.run import run_episode
 
     summary = run_episode(ROOT / "experiments" / f"{config}.sumocfg", planner="igp2", out_dir=out,
-                          max_time=max_time, explanations=False)
+                          max_time=max_time, explanations=False, overrides=overrides)
     print(json.dumps({"timing": summary.details["timing_ms_per_step"], "outcome": summary.outcome}))
 
 
-def run_once(code_root: Path, config: str, out: Path, max_time: float | None) -> dict:
+def run_once(code_root: Path, config: str, out: Path, max_time: float | None, sets: list[str] = ()) -> dict:
     """Run `child` in a subprocess, with `code_root`'s package first on the path."""
     env = tree_env(code_root)
     args = [sys.executable, __file__, "--child", config, str(out)] + (["--max-time", str(max_time)] if max_time else [])
+    args += [a for item in sets for a in ("--set", item)]
     result = subprocess.run(args, env=env, capture_output=True, text=True, cwd=ROOT)
     if result.returncode != 0:
         raise SystemExit(f"{config}: the run failed ({code_root}):\n{result.stderr[-2000:]}")
@@ -55,10 +57,12 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--baseline", help="a git revision (or a folder holding an igp2_sumo package) to compare with")
     ap.add_argument("--max-time", type=float, default=None, help="time limit [s] of each run (towns)")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a parameter override of every run (as run --set), e.g. bridge.occlusion=line_of_sight")
     ap.add_argument("--child", nargs=2, help=argparse.SUPPRESS)
     args = ap.parse_args()
     if args.child:
-        child(args.child[0], Path(args.child[1]), args.max_time)
+        child(args.child[0], Path(args.child[1]), args.max_time, dict(item.split("=", 1) for item in args.set))
         return
     with tempfile.TemporaryDirectory(prefix="bench-bridge-") as tmp:
         tmp = Path(tmp)
@@ -72,7 +76,7 @@ def main() -> None:
                 order = list(trees) if k % 2 == 0 else list(reversed(trees))
                 for name in order:
                     out = tmp / f"{config.replace('/', '_')}-{k}-{len(samples[name])}-{name.strip('@ ')}"
-                    samples[name].append(run_once(trees[name], config, out, args.max_time) | {"out": out})
+                    samples[name].append(run_once(trees[name], config, out, args.max_time, args.set) | {"out": out})
             first = {name: (runs[0]["out"] / "steps.csv").read_bytes() for name, runs in samples.items()}
             same = len(set(first.values())) == 1
             verdict = ("identical" if same else "DIFFERENT") if len(trees) > 1 else "-"

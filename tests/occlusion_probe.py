@@ -33,6 +33,7 @@ def main() -> None:
     ap.add_argument("--line-of-sight", default=None, help="comma-separated occluder polygon types")
     ap.add_argument("--watch", default="V1")
     ap.add_argument("--radius", type=float, default=250.0)
+    ap.add_argument("--recognise", action="store_true", help="goal recognition on the last frame with --watch")
     args = ap.parse_args()
     config = read_sumocfg(Path(args.config))
     road_map = RoadMap.from_sumo(config.net_file)
@@ -78,6 +79,12 @@ def main() -> None:
             end.update({"history_t": [round(float(t), 3) for t in history.t],
                         "filled_t": [round(float(t), 3) for t in filled.t],
                         "filled_xy": [[float(a), float(b)] for a, b in zip(filled.x, filled.y)]})
+            if args.recognise:
+                from igp2_sumo.recognition.goal_recognition import GoalRecogniser
+
+                result = GoalRecogniser(road_map).recognise(agent, frame)
+                end["goals"] = {goal.name: float(p) for goal, p in result.goal_probabilities().items()}
+                end["recognised_at"] = frame.time
         print(json.dumps(end))
 
 

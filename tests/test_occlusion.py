@@ -97,3 +97,85 @@ def test_bad_hide_events_are_one_line_errors(tmp_path, body, message):
     with pytest.raises(ValueError, match=message) as info:
         load_events(path)
     assert str(path) in str(info.value) and "\n" not in str(info.value)
+
+
+# -- line of sight -----------------------------------------------------------------------------
+#: A crossing: W-E main road (2 lanes eastbound), S-N side road; the ego stands on s_in 40 m south.
+NODES = """<node id="W" x="-100" y="0"/><node id="C" x="0" y="0" type="priority"/><node id="E" x="100" y="0"/>
+<node id="S" x="0" y="-100"/><node id="N" x="0" y="100"/>"""
+EDGES = """<edge id="w_in" from="W" to="C" numLanes="2" priority="2"/><edge id="e_out" from="C" to="E" priority="2"/>
+<edge id="s_in" from="S" to="C" priority="1"/><edge id="n_out" from="C" to="N" priority="1"/>
+<edge id="s_out" from="C" to="S" priority="1"/>"""
+
+VTYPES = """<vType id="car" length="4.5" width="1.8" sigma="0" speedFactor="1" speedDev="0"/>
+<vType id="slow_car" length="4.5" width="1.8" maxSpeed="5" sigma="0" speedFactor="1" speedDev="0"/>
+<vType id="truck" vClass="truck" length="15" width="2.5" sigma="0" speedFactor="1" speedDev="0"/>"""
+#: The ego waits 40 m south of the crossing (front bumper at s_in 60 m).
+EGO = """<vehicle id="ego" type="car" depart="0" departPos="59" departSpeed="0" departLane="0">
+    <route edges="s_in n_out"/><stop lane="s_in_0" endPos="60" duration="1000"/></vehicle>"""
+
+#: A building south-west of the crossing (between the ego and w_in's western part) and a
+#: non-occluding park south-east of it (between the ego and e_out).
+POLYGONS = """<additional>
+    <poly id="block" type="building" color="200,150,100" fill="1" layer="-1" shape="-30,-30 -8,-30 -8,-10 -30,-10 -30,-30"/>
+    <poly id="park" type="park" color="0,200,0" fill="1" layer="-1" shape="8,-30 25,-30 25,-10 8,-10 8,-30"/>
+</additional>"""
+
+
+def _scenario(folder: Path, net: Path, name: str, vehicles: str, polygons: bool) -> Path:
+    (folder / f"{name}.rou.xml").write_text(f"<routes>{VTYPES}{EGO}{vehicles}</routes>")
+    extra = ""
+    if polygons:
+        (folder / f"{name}.poly.xml").write_text(POLYGONS)
+        extra = f'<additional-files value="{name}.poly.xml"/>'
+    cfg = folder / f"{name}.sumocfg"
+    cfg.write_text(f"""<configuration><input><net-file value="{net}"/><route-files value="{name}.rou.xml"/>{extra}
+</input><time><begin value="0"/><step-length value="0.1"/></time></configuration>""")
+    return cfg
+
+
+@pytest.fixture(scope="module")
+def crossing(netconvert_plain):
+    return netconvert_plain("occlusion_crossing", NODES, EDGES)
+
+
+def test_a_vehicle_behind_a_building_is_not_observed_and_one_in_the_open_is(tmp_path, crossing):
+    vehicles = """<vehicle id="hidden" type="car" depart="0" departPos="58" departSpeed="0" departLane="1">
+        <route edges="w_in e_out"/><stop lane="w_in_1" endPos="60" duration="1000"/></vehicle>
+    <vehicle id="open" type="car" depart="0" departPos="28" departSpeed="0" departLane="0">
+        <route edges="e_out"/><stop lane="e_out_0" endPos="30" duration="1000"/></vehicle>"""
+    cfg = _scenario(tmp_path, crossing, "building", vehicles, polygons=True)
+    rows, _ = probe(cfg, 30, "--line-of-sight", "building", "--watch", "hidden")
+    last = rows[-1]
+    assert last["unseen"] == ["hidden"]
+    assert last["others"] == ["open"]       # the park (not an occluder type) does not hide it
+    # without the building as an occluder type, both are observed
+    rows, _ = probe(cfg, 30, "--line-of-sight", "wall", "--watch", "hidden")
+    assert rows[-1]["others"] == ["hidden", "open"] and rows[-1]["unseen"] == []
+
+
+def test_a_vehicle_hidden_behind_a_truck_is_recognised_after_it_reappears(tmp_path, crossing):
+    """V drives east on w_in's left lane past a truck standing in the right lane between it
+    and the ego: unseen for about 2 s, then seen again with a gap that recognition fills."""
+    vehicles = """<vehicle id="truck" type="truck" depart="0" departPos="70" departSpeed="0" departLane="0">
+        <route edges="w_in e_out"/><stop lane="w_in_0" endPos="71" duration="1000"/></vehicle>
+    <vehicle id="V" type="slow_car" depart="0" departPos="5" departSpeed="5" departLane="1">
+        <route edges="w_in e_out"/></vehicle>"""
+    cfg = _scenario(tmp_path, crossing, "truck", vehicles, polygons=False)
+    rows, end = probe(cfg, 150, "--line-of-sight", "building", "--watch", "V", "--recognise")
+    unseen = [r["t"] for r in rows if "V" in r["unseen"]]
+    seen = [r["t"] for r in rows if "V" in r["others"]]
+    assert 1.5 <= len(unseen) * DT <= 3.0, unseen
+    assert all(abs(b - a - DT) < 1e-6 for a, b in zip(unseen, unseen[1:])), "one contiguous window"
+    assert seen[0] < unseen[0] and seen[-1] > unseen[-1]
+    after = next(r for r in rows if r["t"] > unseen[-1] and "V" in r["others"])
+    assert after["gaps"] == [len([t for t in seen if t < unseen[0]])]
+    # the gap is filled: samples inside the window, no jump of more than a few metres
+    filled, xy = end["filled_t"], end["filled_xy"]
+    assert len([t for t in filled if unseen[0] <= t <= unseen[-1]]) >= 3
+    assert all(b > a for a, b in zip(filled, filled[1:]))
+    assert max(((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5 for a, b in zip(xy, xy[1:])) < 3.0
+    assert end["recognised_at"] > unseen[-1]
+    goals = end["goals"]
+    assert abs(sum(goals.values()) - 1.0) < 1e-6
+    assert max(goals, key=goals.get).startswith("e_out"), goals

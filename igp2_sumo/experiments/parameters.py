@@ -46,10 +46,14 @@ class BridgeParams:
     instance_speed: tuple[float, float] = (5.0, 10.0)   # [m/s] random instances: departSpeed range
     rolling_goal: bool = False               # towns: goal = farthest route point in view; off the route fails
     sumo_vtype: str = ""                     # --planner sumo: the ego's vType for SUMO's driver ("": its own)
+    occlusion: str = "none"                  # "line_of_sight": buildings and vehicles hide vehicles from the ego
+    occluders: tuple[str, ...] = ("building",)   # line of sight: SUMO polygon types that block the view
+    visible_fraction: float = 0.25           # line of sight: share of a vehicle's outline in sight to observe it
 
     RANGES = {"observation_radius": "> 0", "off_road_margin": ">= 0", "off_road_time": ">= 0", "stuck_time": "> 0",
               "stuck_speed": ">= 0", "lane_change_duration": ">= 0", "step_length": "> 0", "instance_offset": ">= 0",
-              "instance_speed": ">= 0"}
+              "instance_speed": ">= 0", "occlusion": ("none", "line_of_sight"), "occluders": "SUMO polygon types",
+              "visible_fraction": "(0, 1]"}
 
 
 @dataclass(frozen=True)

@@ -321,9 +321,12 @@ def goal_probability_table(frame: pd.DataFrame, artifacts: Path, vehicle: str = 
                 stacked = pd.concat(series, ignore_index=True)
                 stacked["time_s"] = stacked["time_s"].round(1)
                 means = stacked.groupby("time_s")["probability"].agg(["mean", "count"]).reset_index()
+                # a run remains while its series goes on: an occluded vehicle's hidden steps are
+                # gaps inside its series, not its end
+                ends = [round(float(s["time_s"].iloc[-1]), 1) for s in series]
                 shown = True
                 for r in means.itertuples(index=False):
-                    shown = shown and 2 * int(r.count) >= len(series)
+                    shown = shown and 2 * sum(end >= r.time_s for end in ends) >= len(series)
                     rows.append({"scenario": scenario, "planner": planner, "time_s": r.time_s,
                                  "mean_probability": r.mean, "runs": int(r.count), "of_runs": len(series),
                                  "shown": shown})

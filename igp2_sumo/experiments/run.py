@@ -216,7 +216,8 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
         else:
             rules = EndRules(end_of_run, bridge.off_road_margin, bridge.off_road_time, bridge.stuck_speed,
                              bridge.stuck_time)
-            episode = Episode(session, road_map, scenario, rules, bridge.observation_radius, params.truth, events)
+            episode = Episode(session, road_map, scenario, rules, bridge.observation_radius, params.truth, events,
+                              _line_of_sight(bridge))
             progress = episode.record
             try:
                 _drive(episode, params, planner, seed, factory, steps_csv, goals_csv, run_hooks, out)
@@ -243,6 +244,15 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
     if start_error is not None:
         raise start_error
     return summary
+
+
+def _line_of_sight(bridge):
+    """The line-of-sight sensor of `bridge.occlusion` ("line_of_sight"), else None (no occlusion)."""
+    if bridge.occlusion != "line_of_sight":
+        return None
+    from igp2_sumo.sumo.line_of_sight import LineOfSight, LineOfSightParams
+
+    return LineOfSight(LineOfSightParams(occluders=tuple(bridge.occluders), visible_fraction=bridge.visible_fraction))
 
 
 def _load_events(config_path: Path):

@@ -38,6 +38,8 @@ SCREENSHOT_SIZE = MAX_VIEW
 VIEW_PAD = 10.0            # [m] around a small net's bounding box (room for the labels)
 #: Road colour in our gui scheme (RGB); the tests look for it in screenshots.
 ROAD_COLOUR = (96, 96, 96)
+#: Vehicles within the observation radius that the ego cannot see (occlusion), RGBA.
+UNSEEN_COLOUR = (220, 220, 220, 255)
 EGO_COLOUR = (0, 70, 255)
 #: Colours of the observed vehicles' predictions, assigned to vehicle ids in order of
 #: appearance (none is grey, yellow or blue).
@@ -463,6 +465,7 @@ class GuiOverlays:
         self.written: list[Path] = []
         self._clock = None
         self._sizes: dict[str, tuple[float, float]] = {}
+        self._greyed: dict[str, tuple] = {}    # vehicles drawn grey (the ego cannot see them) -> own colour
 
     def on_start(self, context) -> None:
         if not context.session.options.gui:
@@ -472,6 +475,7 @@ class GuiOverlays:
         self.agent = context.agent
         self.road_map = context.road_map
         self.ego_id = context.ego_id
+        self.radius = float(getattr(getattr(context.params, "bridge", None), "observation_radius", 0.0))
         boundary = net_boundary(context.session.config.net_file)
         width, height = window_size(boundary) if boundary else (MAX_VIEW[0] + CHROME[0], MAX_VIEW[1] + CHROME[1])
         self.drawer = OverlayDrawer(self.sim, context.session.exceptions, self.view,
@@ -500,11 +504,25 @@ class GuiOverlays:
         ego = frame.ego
         seen[self.ego_id] = (ego.x, ego.y, ego.heading, ego.dims.length, ego.dims.width)
         self.drawer.place_labels(seen)
+        self._grey_unseen(frame)
         if self.screenshots is not None:
             target = self.screenshots / f"plan_{len(self.written):03d}_t{now:05.1f}s.png"
             # The view's own size: another size stretches the picture.
             self.sim.gui.screenshot(self.view, str(target.resolve()))
             self.written.append(target)
+
+    def _grey_unseen(self, frame) -> None:
+        """Draw grey the vehicles within the observation radius that the ego does not observe
+        (occluded); give the others their own colour back."""
+        vehicle, (ex, ey) = self.sim.vehicle, frame.ego.position.tolist()
+        for vid in vehicle.getIDList():
+            x, y = vehicle.getPosition(vid)
+            hidden = vid != self.ego_id and vid not in frame.others and math.hypot(x - ex, y - ey) <= self.radius
+            if hidden and vid not in self._greyed:
+                self._greyed[vid] = vehicle.getColor(vid)
+                vehicle.setColor(vid, UNSEEN_COLOUR)
+            elif not hidden and vid in self._greyed:
+                vehicle.setColor(vid, self._greyed.pop(vid))
 
     def _vehicles(self) -> dict:
         """id -> (x, y, heading [rad], length, width) [m] of every vehicle's centre in SUMO now."""
