@@ -108,28 +108,15 @@ def time_derivative(values: np.ndarray, times: np.ndarray) -> np.ndarray:
 
 
 # -- sight lines -------------------------------------------------------------------------------
-def outline_points(corners: np.ndarray, per_side: int) -> np.ndarray:
-    """(n, 4 * per_side, 2) [m] points evenly along the outline of boxes with `corners` (n, 4, 2):
-    each side's start corner and per_side - 1 points after it."""
-    corners = np.asarray(corners, dtype=float)
-    w = np.arange(per_side, dtype=float) / per_side                       # (k,)
-    start, end = corners, np.roll(corners, -1, axis=-2)                   # (n, 4, 2)
-    pts = start[..., None, :] + w[:, None] * (end - start)[..., None, :]  # (n, 4, k, 2)
-    return pts.reshape(corners.shape[0], 4 * per_side, 2)
-
-
-def sight_lines_blocked(eye, targets: np.ndarray, edge_a: np.ndarray, edge_b: np.ndarray) -> np.ndarray:
-    """(L, E) whether the segment from `eye` (2,) to each target point (L, 2) [m] crosses each
-    edge from edge_a[j] to edge_b[j] (E, 2); touching a target point itself does not count."""
-    eye = np.asarray(eye, dtype=float)
-    r = np.asarray(targets, dtype=float) - eye                            # (L, 2)
-    s = np.asarray(edge_b, dtype=float) - edge_a                          # (E, 2)
-    q = np.asarray(edge_a, dtype=float) - eye                             # (E, 2)
-    denom = r[:, 0:1] * s[:, 1] - r[:, 1:2] * s[:, 0]                     # (L, E)
-    t_num = q[:, 0] * s[:, 1] - q[:, 1] * s[:, 0]                         # (E,) along the sight line
-    u_num = q[:, 0] * r[:, 1:2] - q[:, 1] * r[:, 0:1]                     # (L, E) along the edge
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = t_num / denom
-        u = u_num / denom
-    eps = 1e-9
-    return (np.abs(denom) > eps) & (t > eps) & (t < 1.0 - 1e-6) & (u >= 0.0) & (u <= 1.0)
+def segments_cross(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
+    """(N,) whether each segment p0-p1 properly crosses q0-q1 (all (N, 2) [m]): the ends of each
+    lie strictly on opposite sides of the other, so touching or collinear segments do not count."""
+    r = p1 - p0
+    s = q1 - q0
+    a0, a1 = q0 - p0, q1 - p0
+    side_q0 = r[:, 0] * a0[:, 1] - r[:, 1] * a0[:, 0]        # q0, q1 against the line p0-p1
+    side_q1 = r[:, 0] * a1[:, 1] - r[:, 1] * a1[:, 0]
+    side_p0 = s[:, 1] * a0[:, 0] - s[:, 0] * a0[:, 1]        # p0, p1 against the line q0-q1
+    b1 = p1 - q0
+    side_p1 = s[:, 0] * b1[:, 1] - s[:, 1] * b1[:, 0]
+    return (side_q0 * side_q1 < 0.0) & (side_p0 * side_p1 < 0.0)

@@ -3,19 +3,27 @@ visible from the ego's centre, other vehicles' boxes and the network's occluder 
 polyconvert's `building`s, read from SUMO's polygon domain) blocking the view.
 
 Per step: sample points on every vehicle's box outline, one sight line from the ego to each,
-and one vectorised test of every sight line against every occluder edge near enough to matter
-(map.geometry.sight_lines_blocked); a vehicle's own box does not hide it. Vehicles with a
+and one vectorised test (map.geometry.segments_cross) of every sight line against the occluder
+edges that meet the box around the ego and that vehicle (other vehicles' box sides, polygon
+edges within reach); a vehicle's own box does not hide it. Vehicles with a
 visible fraction of their outline points below `visible_fraction` are unseen.
 """
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from igp2_sumo.map.geometry import box_corners, outline_points, sight_lines_blocked
+from igp2_sumo.map.geometry import segments_cross
+
+#: A box's corners in order front left, front right, rear right, rear left: the sign of the half
+#: length along the heading of each.
+_ALONG = np.array([1.0, 1.0, -1.0, -1.0])[None, :, None]
+#: across = (-sin, cos): the heading (cos, sin) reversed, times (-1, +1) per corner sign
+_ACROSS = np.array([[-1.0, 1.0], [1.0, -1.0], [1.0, -1.0], [-1.0, 1.0]])[None, :, :]
+_NEXT_CORNER = [1, 2, 3, 0]
+_OWNER4 = np.repeat(np.arange(64), 4)       # owner of the 4 box sides of vehicle i, for up to 64
 
 #: TraCI variable ids of the observer's subscription (traci.constants).
 _VAR_POSITION = 0x42
@@ -39,6 +47,14 @@ class LineOfSight:
         self.edge_a = np.zeros((0, 2))     # occluder polygon edges [m]: from
         self.edge_b = np.zeros((0, 2))     # to
         self.polygons: list[str] = []      # ids of the occluder polygons read
+        k = params.points_per_side
+        # outline points as weights of the 4 corners: side j from corner j to j + 1
+        w = np.zeros((4 * k, 4))
+        for j in range(4):
+            for i in range(k):
+                w[j * k + i, j] = 1.0 - i / k
+                w[j * k + i, (j + 1) % 4] += i / k
+        self._weights = w
 
     def read_occluders(self, sim) -> None:
         """Read the edges of the SUMO polygons whose type is one of `params.occluders`."""
@@ -64,21 +80,41 @@ class LineOfSight:
         n = len(centres)
         if n == 0:
             return np.zeros(0)
-        k = 4 * self.params.points_per_side
-        corners = box_corners(centres[:, 0], centres[:, 1], headings, lengths, widths)     # (n, 4, 2)
-        points = outline_points(corners, self.params.points_per_side).reshape(n * k, 2)
         eye = np.asarray(eye, dtype=float)
-        # vehicle edges (owner: the vehicle's index) and the occluder edges in reach (owner -1)
-        veh_a = corners.reshape(n * 4, 2)
-        veh_b = np.roll(corners, -1, axis=1).reshape(n * 4, 2)
-        reach = float(np.max(np.hypot(*(points - eye).T)))
-        mask = _segments_near(eye, self.edge_a, self.edge_b, reach)
-        edge_a = np.vstack([veh_a, self.edge_a[mask]])
-        edge_b = np.vstack([veh_b, self.edge_b[mask]])
-        owner = np.concatenate([np.repeat(np.arange(n), 4), np.full(int(mask.sum()), -1)])
-        blocked = sight_lines_blocked(eye, points, edge_a, edge_b)
-        blocked &= owner[None, :] != np.repeat(np.arange(n), k)[:, None]
-        return 1.0 - blocked.any(axis=1).reshape(n, k).mean(axis=1)
+        # corners (n, 4, 2): centre + (+-half length) along the heading + (+-half width) across it
+        cs = np.column_stack([np.cos(headings), np.sin(headings)])          # (n, 2) unit heading
+        half_l, half_w = 0.5 * lengths[:, None, None], 0.5 * widths[:, None, None]
+        corners = (centres[:, None, :] + half_l * _ALONG * cs[:, None, :]
+                   + half_w * _ACROSS * cs[:, None, ::-1])
+        points = self._weights @ corners                                     # (n, k, 2)
+        k = points.shape[1]
+        # candidate edges: every vehicle's box, and the occluder edges within reach of the eye
+        offsets = points - eye
+        reach = float(np.sqrt(np.max(np.einsum("nki,nki->nk", offsets, offsets))))
+        near = _segments_near(eye, self.edge_a, self.edge_b, reach) if len(self.edge_a) else None
+        edge_a = corners.reshape(n * 4, 2)
+        edge_b = corners[:, _NEXT_CORNER].reshape(n * 4, 2)
+        owner = _OWNER4[: 4 * n] if 4 * n <= len(_OWNER4) else np.repeat(np.arange(n), 4)
+        if near is not None and near.any():
+            edge_a = np.concatenate([edge_a, self.edge_a[near]])
+            edge_b = np.concatenate([edge_b, self.edge_b[near]])
+            owner = np.concatenate([owner, np.full(len(edge_a) - 4 * n, -1)])
+        # an edge can only cross sight lines to a vehicle if it meets the box around the eye and it
+        lo = np.minimum(corners.min(axis=1), eye)                            # (n, 2)
+        hi = np.maximum(corners.max(axis=1), eye)
+        e_lo, e_hi = np.minimum(edge_a, edge_b), np.maximum(edge_a, edge_b)   # (E, 2)
+        meets = ((e_lo[None, :, 0] <= hi[:, None, 0]) & (e_hi[None, :, 0] >= lo[:, None, 0])
+                 & (e_lo[None, :, 1] <= hi[:, None, 1]) & (e_hi[None, :, 1] >= lo[:, None, 1])
+                 & (owner[None, :] != np.arange(n)[:, None]))                 # (n, E); own box excluded
+        vehicle, edge = np.nonzero(meets)
+        blocked = np.zeros(n * k, dtype=bool)
+        if len(vehicle):
+            line = (vehicle[:, None] * k + np.arange(k)).ravel()             # every sight line to it
+            edge = np.repeat(edge, k)
+            flat = points.reshape(n * k, 2)[line]
+            hit = segments_cross(np.broadcast_to(eye, flat.shape), flat, edge_a[edge], edge_b[edge])
+            blocked[line[hit]] = True
+        return 1.0 - blocked.reshape(n, k).sum(axis=1) / k
 
     def unseen(self, eye, results: dict[str, dict], size) -> list[str]:
         """Ids of the vehicles in `results` (subscription values by id, ego excluded) that the
@@ -87,24 +123,21 @@ class LineOfSight:
             return []
         ids = list(results)
         dims = np.array([size(vid) for vid in ids], dtype=float)
-        angles = np.array([results[vid][_VAR_ANGLE] for vid in ids], dtype=float)
-        headings = np.radians(90.0 - angles)
+        headings = np.radians(90.0 - np.array([results[vid][_VAR_ANGLE] for vid in ids], dtype=float))
         fronts = np.array([results[vid][_VAR_POSITION][:2] for vid in ids], dtype=float)
-        half = 0.5 * dims[:, 0]
-        centres = fronts - half[:, None] * np.stack([np.cos(headings), np.sin(headings)], axis=1)
+        centres = fronts - (0.5 * dims[:, 0])[:, None] * np.stack([np.cos(headings), np.sin(headings)], axis=1)
         fractions = self.visible_fractions(eye, centres, headings, dims[:, 0], dims[:, 1])
         threshold = self.params.visible_fraction
-        return [vid for vid, f in zip(ids, fractions) if f < threshold - 1e-12]
+        return [vid for vid, f in zip(ids, fractions.tolist()) if f < threshold - 1e-12]
 
 
 def _segments_near(eye: np.ndarray, a: np.ndarray, b: np.ndarray, reach: float) -> np.ndarray:
-    """(E,) whether each segment a-b comes within `reach` [m] of `eye`."""
+    """(E,) whether each segment a-b may come within `reach` [m] of `eye` (its midpoint is within
+    reach plus half its length)."""
     if len(a) == 0:
         return np.zeros(0, dtype=bool)
-    d = b - a
-    length2 = np.einsum("ij,ij->i", d, d)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        w = np.clip(np.einsum("ij,ij->i", eye - a, d) / length2, 0.0, 1.0)
-    w = np.where(length2 > 0, w, 0.0)
-    closest = a + w[:, None] * d
-    return np.hypot(*(closest - eye).T) <= reach + 1e-9 if math.isfinite(reach) else np.ones(len(a), dtype=bool)
+    mid = 0.5 * (a + b) - eye
+    half2 = 0.25 * np.sum((b - a) ** 2, axis=1)
+    d2 = np.sum(mid * mid, axis=1)
+    # |mid| <= reach + half  <=>  d2 <= reach^2 + 2 reach half + half^2
+    return d2 <= reach * reach + 2.0 * reach * np.sqrt(half2) + half2 + 1e-9
