@@ -179,3 +179,23 @@ def test_a_vehicle_hidden_behind_a_truck_is_recognised_after_it_reappears(tmp_pa
     goals = end["goals"]
     assert abs(sum(goals.values()) - 1.0) < 1e-6
     assert max(goals, key=goals.get).startswith("e_out"), goals
+
+
+def test_visible_fractions_of_boxes_in_the_open_and_behind_a_truck():
+    """Geometry alone: from the origin, a car straight behind a truck is hidden, a car beside
+    it in the open is fully visible, and the truck itself is seen (its own box does not hide it)."""
+    import numpy as np
+
+    from igp2_sumo.sumo.line_of_sight import LineOfSight
+
+    sight = LineOfSight()
+    centres = np.array([[20.0, 0.0], [40.0, 0.0], [20.0, 15.0]])    # truck, car behind it, car in the open
+    fractions = sight.visible_fractions((0.0, 0.0), centres, np.zeros(3), np.array([12.0, 4.5, 4.5]),
+                                        np.array([2.5, 1.8, 1.8]))
+    assert fractions[0] > 0.25 and fractions[2] == 1.0
+    assert fractions[1] == 0.0
+    # a building edge across the view to the car in the open hides it too
+    sight.edge_a, sight.edge_b = np.array([[10.0, 5.0]]), np.array([[10.0, 12.0]])
+    fractions = sight.visible_fractions((0.0, 0.0), centres, np.zeros(3), np.array([12.0, 4.5, 4.5]),
+                                        np.array([2.5, 1.8, 1.8]))
+    assert fractions[2] < 0.25 and fractions[0] > 0.25

@@ -119,8 +119,8 @@ class LineOfSight:
     def unseen(self, eye, results: dict[str, dict], size) -> list[str]:
         """Ids of the vehicles in `results` (subscription values by id, ego excluded) that the
         ego at `eye` [m] cannot see; `size(id)` gives a vehicle's (length, width) [m]."""
-        if not results:
-            return []
+        if not results or (len(results) == 1 and not len(self.edge_a)):
+            return []       # nothing that could block the view
         ids = list(results)
         dims = np.array([size(vid) for vid in ids], dtype=float)
         headings = np.radians(90.0 - np.array([results[vid][_VAR_ANGLE] for vid in ids], dtype=float))
