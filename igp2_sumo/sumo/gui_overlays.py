@@ -517,7 +517,8 @@ class GuiOverlays:
         vehicle, (ex, ey) = self.sim.vehicle, frame.ego.position.tolist()
         for vid in vehicle.getIDList():
             x, y = vehicle.getPosition(vid)
-            hidden = vid != self.ego_id and vid not in frame.others and math.hypot(x - ex, y - ey) <= self.radius
+            hidden = (vid != self.ego_id and vid not in frame.others
+                      and math.hypot(x - ex, y - ey) <= self.radius - 5.0)      # inside the radius, not at its rim
             if hidden and vid not in self._greyed:
                 self._greyed[vid] = vehicle.getColor(vid)
                 vehicle.setColor(vid, UNSEEN_COLOUR)
