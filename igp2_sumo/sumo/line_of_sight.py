@@ -89,9 +89,11 @@ class LineOfSight:
         points = self._weights @ corners                                     # (n, k, 2)
         k = points.shape[1]
         # candidate edges: every vehicle's box, and the occluder edges within reach of the eye
-        offsets = points - eye
-        reach = float(np.sqrt(np.max(np.einsum("nki,nki->nk", offsets, offsets))))
-        near = _segments_near(eye, self.edge_a, self.edge_b, reach) if len(self.edge_a) else None
+        near = None
+        if len(self.edge_a):
+            offsets = corners - eye
+            reach = float(np.sqrt(np.max(np.einsum("nki,nki->nk", offsets, offsets))))
+            near = _segments_near(eye, self.edge_a, self.edge_b, reach)
         edge_a = corners.reshape(n * 4, 2)
         edge_b = corners[:, _NEXT_CORNER].reshape(n * 4, 2)
         owner = _OWNER4[: 4 * n] if 4 * n <= len(_OWNER4) else np.repeat(np.arange(n), 4)
