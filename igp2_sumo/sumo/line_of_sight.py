@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from igp2_sumo.map.geometry import segments_cross
+from igp2_sumo.sumo.observer import VAR_ANGLE, VAR_POSITION
 
 #: A box's corners in order front left, front right, rear right, rear left: the sign of the half
 #: length along the heading of each.
@@ -24,10 +25,6 @@ _ALONG = np.array([1.0, 1.0, -1.0, -1.0])[None, :, None]
 _ACROSS = np.array([[-1.0, 1.0], [1.0, -1.0], [1.0, -1.0], [-1.0, 1.0]])[None, :, :]
 _NEXT_CORNER = [1, 2, 3, 0]
 _OWNER4 = np.repeat(np.arange(64), 4)       # owner of the 4 box sides of vehicle i, for up to 64
-
-#: TraCI variable ids of the observer's subscription (traci.constants).
-_VAR_POSITION = 0x42
-_VAR_ANGLE = 0x43
 
 
 @dataclass(frozen=True)
@@ -125,8 +122,8 @@ class LineOfSight:
             return []       # nothing that could block the view
         ids = list(results)
         dims = np.array([size(vid) for vid in ids], dtype=float)
-        headings = np.radians(90.0 - np.array([results[vid][_VAR_ANGLE] for vid in ids], dtype=float))
-        fronts = np.array([results[vid][_VAR_POSITION][:2] for vid in ids], dtype=float)
+        headings = np.radians(90.0 - np.array([results[vid][VAR_ANGLE] for vid in ids], dtype=float))
+        fronts = np.array([results[vid][VAR_POSITION][:2] for vid in ids], dtype=float)
         centres = fronts - (0.5 * dims[:, 0])[:, None] * np.stack([np.cos(headings), np.sin(headings)], axis=1)
         fractions = self.visible_fractions(eye, centres, headings, dims[:, 0], dims[:, 1])
         threshold = self.params.visible_fraction
