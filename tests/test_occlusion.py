@@ -84,6 +84,28 @@ def test_scripted_occlusion_run_recognises_v1_after_the_gap(tmp_path):
     assert best["is_true_goal"] == "true"
 
 
+def test_timed_hide_and_show_events(tmp_path):
+    """A hide with a duration covers [trigger, trigger + duration); one without lasts until its
+    show event. Both leave V1 out of exactly those steps."""
+    events = tmp_path / "timed.events.xml"
+    events.write_text("""<events>
+        <event vehicle="V1" time="1.0" action="hide" duration="1.5"/>
+        <event vehicle="V1" time="3.0" action="hide"/>
+        <event vehicle="V1" time="3.5" action="show"/>
+    </events>""")
+    cfg = tmp_path / "s1_timed.sumocfg"
+    source = (ROOT / "experiments" / "s1.sumocfg").read_text()
+    cfg.write_text(source.replace('href="../routes/s1.events.xml"', f'href="{events.name}"')
+                   .replace('value="../', f'value="{ROOT}/'))
+    rows, _ = probe(cfg, 45)
+    unseen = [r["t"] for r in rows if "V1" in r["unseen"]]
+    # event times are SUMO's simulation.getTime(), which after a step is one step past the time
+    # of the states it holds (the frames' time, SumoSession.state_time)
+    expected = [round(0.9 + DT * i, 3) for i in range(15)] + [round(2.9 + DT * i, 3) for i in range(5)]
+    assert unseen == expected
+    assert all("V1" in r["others"] for r in rows if r["t"] not in expected)
+
+
 @pytest.mark.parametrize("body, message", [
     ('<event vehicle="V1" time="1" action="hide" maneuver="u_turn"/>', "maneuver 'u_turn' is not one of"),
     ('<event vehicle="V1" time="1" action="hide" maneuver="lane_change" duration="2"/>', "not both"),
