@@ -46,7 +46,8 @@ def leaves(obj, prefix=""):
 DEFAULTS = default_run_parameters()
 LEAVES = list(leaves(DEFAULTS))
 #: Keys whose values are not numbers or names and so have no range (IPOPT checks its options).
-FREE = {"planner.recognition.smoother.ipopt_options"}
+FREE = {"planner.recognition.smoother.ipopt_options",
+        "bridge.occluders"}     # SUMO polygon types: any names a polygon file uses
 
 
 def _base_kind(kind):

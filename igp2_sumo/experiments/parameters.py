@@ -52,8 +52,7 @@ class BridgeParams:
 
     RANGES = {"observation_radius": "> 0", "off_road_margin": ">= 0", "off_road_time": ">= 0", "stuck_time": "> 0",
               "stuck_speed": ">= 0", "lane_change_duration": ">= 0", "step_length": "> 0", "instance_offset": ">= 0",
-              "instance_speed": ">= 0", "occlusion": ("none", "line_of_sight"), "occluders": "SUMO polygon types",
-              "visible_fraction": "(0, 1]"}
+              "instance_speed": ">= 0", "occlusion": ("none", "line_of_sight"), "visible_fraction": "(0, 1]"}
 
 
 @dataclass(frozen=True)
