@@ -257,3 +257,21 @@ def test_gui_bad_targets_are_one_line_errors(display, tmp_path):
         assert result.returncode == 2, (target, result.stderr)
         lines = result.stderr.strip().splitlines()
         assert len(lines) == 1 and lines[0].startswith("igp2-sumo: error:"), result.stderr
+
+
+# -- occlusion (tests/test_occlusion.py has the rest; here for the module's one Xvfb display) --
+def test_gui_draws_the_hidden_vehicle_grey(display, tmp_path):
+    """--gui --screenshots on s1_occluded: the planning steps while V1 is hidden show it in the
+    unseen colour; those before and after do not."""
+    from igp2_sumo.sumo.gui_overlays import UNSEEN_COLOUR
+
+    shots = tmp_path / "shots"
+    result = cli(display, "run", str(REPO / "experiments" / "s1_occluded.sumocfg"), "--planner", "igp2", "--gui",
+                 "--screenshots", str(shots), "--out", str(tmp_path / "run"))
+    assert result.returncode == 0, result.stderr
+    grey = {}
+    for png in sorted(shots.glob("plan_*.png")):
+        image = pixels(png)
+        grey[png.name.split("_t")[1][:5]] = share(image, UNSEEN_COLOUR[:3]) * image.shape[0] * image.shape[1]
+    assert grey["001.0"] > 30 and grey["002.0"] > 30, grey      # V1 changes lanes, hidden
+    assert grey["000.0"] < 5 and grey["004.0"] < 5, grey        # V1 seen

@@ -3,6 +3,7 @@ line-of-sight sensor (buildings and other vehicles block the ego's view).
 
 Real libsumo runs, each in its own process: tests/occlusion_probe.py (SUMO drives every
 vehicle; the observer with the events' hiding / a line-of-sight sensor) and `igp2-sumo run`.
+The screenshot test of the greyed hidden vehicle is in tests/test_gui.py (its one Xvfb display).
 """
 
 from __future__ import annotations
@@ -222,22 +223,3 @@ def test_visible_fractions_of_boxes_in_the_open_and_behind_a_truck():
                                         np.array([2.5, 1.8, 1.8]))
     assert fractions[2] < 0.25 and fractions[0] > 0.25
 
-
-from test_gui import cli, display, pixels, share  # noqa: E402,F401  (display: the Xvfb fixture)
-
-
-def test_gui_draws_the_hidden_vehicle_grey(display, tmp_path):
-    """--gui --screenshots on s1_occluded: the planning steps while V1 is hidden show it in the
-    unseen colour; those before and after do not."""
-    from igp2_sumo.sumo.gui_overlays import UNSEEN_COLOUR
-
-    shots = tmp_path / "shots"
-    result = cli(display, "run", str(ROOT / "experiments" / "s1_occluded.sumocfg"), "--planner", "igp2", "--gui",
-                 "--screenshots", str(shots), "--out", str(tmp_path / "run"))
-    assert result.returncode == 0, result.stderr
-    grey = {}
-    for png in sorted(shots.glob("plan_*.png")):
-        image = pixels(png)
-        grey[png.name.split("_t")[1][:5]] = share(image, UNSEEN_COLOUR[:3]) * image.shape[0] * image.shape[1]
-    assert grey["001.0"] > 30 and grey["002.0"] > 30, grey      # V1 changes lanes, hidden
-    assert grey["000.0"] < 5 and grey["004.0"] < 5, grey        # V1 seen
