@@ -45,9 +45,10 @@ def leaves(obj, prefix=""):
 
 DEFAULTS = default_run_parameters()
 LEAVES = list(leaves(DEFAULTS))
-#: Keys whose values have no fixed range: IPOPT checks its options, and a vType id is checked
-#: against the run's route and additional files when the run starts.
-FREE = {"planner.recognition.smoother.ipopt_options", "bridge.sumo_vtype"}
+#: Keys whose values have no fixed range: IPOPT checks its options, a vType id is checked
+#: against the run's route and additional files when the run starts, and polygon types are
+#: any names a polygon file uses.
+FREE = {"planner.recognition.smoother.ipopt_options", "bridge.sumo_vtype", "bridge.occluders"}
 
 
 def _base_kind(kind):

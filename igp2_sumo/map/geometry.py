@@ -105,3 +105,18 @@ def time_derivative(values: np.ndarray, times: np.ndarray) -> np.ndarray:
     out[0], out[-1] = seg[0], seg[-1]
     out[1:-1] = 0.5 * (seg[:-1] + seg[1:])
     return out
+
+
+# -- sight lines -------------------------------------------------------------------------------
+def segments_cross(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
+    """(N,) whether each segment p0-p1 properly crosses q0-q1 (all (N, 2) [m]): the ends of each
+    lie strictly on opposite sides of the other, so touching or collinear segments do not count."""
+    r = p1 - p0
+    s = q1 - q0
+    a0, a1 = q0 - p0, q1 - p0
+    side_q0 = r[:, 0] * a0[:, 1] - r[:, 1] * a0[:, 0]        # q0, q1 against the line p0-p1
+    side_q1 = r[:, 0] * a1[:, 1] - r[:, 1] * a1[:, 0]
+    side_p0 = s[:, 1] * a0[:, 0] - s[:, 0] * a0[:, 1]        # p0, p1 against the line q0-q1
+    b1 = p1 - q0
+    side_p1 = s[:, 0] * b1[:, 1] - s[:, 1] * b1[:, 0]
+    return (side_q0 * side_q1 < 0.0) & (side_p0 * side_p1 < 0.0)
