@@ -62,8 +62,13 @@ def assert_whole_lines(path: Path) -> None:
         assert len(fields) == len(RESULT_COLUMNS)
 
 
+def worker_of(parent: int) -> str:
+    """The command-line mark of the run worker processes a sweep (or Dask worker) `parent` started."""
+    return f"--worker\0{parent}\0"
+
+
 def children_with(marker: str) -> list[int]:
-    """Pids of run processes whose command line contains `marker`."""
+    """Pids of run worker processes whose command line (NUL-separated) contains `marker`."""
     found = []
     for entry in os.listdir("/proc"):
         if entry.isdigit():
@@ -421,7 +426,7 @@ def test_a_sigkilled_dask_worker_loses_no_run(base, dask_cluster, tmp_path):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
     try:
         def running_on_a_worker():
-            return [pid for pid in children_with(str(artifacts)) if _parent(pid) in workers]
+            return [pid for worker in workers for pid in children_with(worker_of(worker))]
         victim = _parent(_wait_for(running_on_a_worker, 60, "a run on a Dask worker")[0])
         os.kill(victim, signal.SIGKILL)      # the scheduler gives its task to the other worker
         stdout, stderr = proc.communicate(timeout=180)
@@ -464,8 +469,8 @@ def test_a_sigkilled_run_process_is_run_again(base, tmp_path):
     results, artifacts = tmp_path / "r.csv", tmp_path / "killed-run"
     proc = _start_sweep(toml, results, artifacts, tmp_path)
     try:
-        victim = _wait_for(lambda: children_with(str(artifacts)), 60, "a run process")[0]
-        time.sleep(0.5)          # mid-run: the child has imported and started SUMO
+        victim = _wait_for(lambda: children_with(worker_of(proc.pid)), 60, "a run process")[0]
+        time.sleep(0.5)          # mid-run (its first): the worker has imported and started SUMO
         os.kill(victim, signal.SIGKILL)
         stdout, stderr = proc.communicate(timeout=180)
     finally:
@@ -488,7 +493,7 @@ def test_a_sigkilled_sweep_resumes_without_duplicates_or_partial_lines(base, tmp
     finally:
         proc.kill()
     # Its run processes notice that their parent is gone and exit.
-    _wait_for(lambda: not children_with(str(artifacts)), 10, "orphaned runs to exit")
+    _wait_for(lambda: not children_with(worker_of(proc.pid)), 10, "orphaned runs to exit")
     done = len(results.read_text().splitlines()) - 1
     assert 1 <= done < 4
     with open(results, "a") as handle:

@@ -1,17 +1,20 @@
 """Where a sweep's runs execute: a local pool of worker processes, or a Dask cluster.
 
-Both executors hand each RunSpec to `execute_run`, which starts the run in a fresh Python
-process (`python -m igp2_sumo.experiments.executors SPEC RESULT`): libsumo allows one
-simulation per process, and a crash, hang or kill of one run cannot touch the others. The
-child writes its result as JSON; `execute_run` turns it into a results.csv row, records a
-timeout or a crash as outcome "error", and retries once a run whose process was SIGKILLed
-(an OOM kill or a lost worker), which the sweep would otherwise count as lost.
+Both executors hand each RunSpec to `execute_run`, which runs it in a worker process
+(`python -m igp2_sumo.experiments.executors --worker PARENT FD`) that stays up between runs:
+it keeps its imports and the road maps it loaded, and runs one simulation at a time (libsumo
+allows one per process at a time; each run closes SUMO before the next starts). A run that
+crashes, hangs or is killed costs only its worker, which is replaced. The worker writes each
+result as JSON; `execute_run` turns it into a results.csv row, records a timeout or a crash as
+outcome "error", and retries once, in a fresh worker, a run whose process was SIGKILLed (an
+OOM kill or a lost worker), which the sweep would otherwise count as lost.
 """
 
 from __future__ import annotations
 
 import json
 import os
+import select
 import shutil
 import signal
 import socket
@@ -29,6 +32,9 @@ from typing import Iterable, Iterator
 DEFAULT_TIMEOUT = 600.0
 #: How often a run whose process was SIGKILLed is started again.
 KILL_RETRIES = 1
+#: Runs a worker process makes before it is replaced (a bound on any slow growth of its memory).
+RUNS_PER_WORKER = 100
+_MODULE = "igp2_sumo.experiments.executors"
 
 
 class ExecutorError(Exception):
@@ -72,34 +78,141 @@ class RunSpec:
         return cls(**data)
 
 
-# -- one run in its own process --------------------------------------------------------------
+# -- worker processes ------------------------------------------------------------------------
+class _Worker:
+    """A run process that stays up: it reads one run request (a JSON line) at a time on stdin and
+    answers each on its own pipe once the result file is written (SUMO writes to stdout, so
+    stdout and stderr go to a log file, emptied before each run)."""
+
+    def __init__(self):
+        self.scratch = Path(tempfile.mkdtemp(prefix="igp2-worker-"))
+        self.log_path = self.scratch / "output.txt"
+        read_end, write_end = os.pipe()
+        try:
+            with open(self.log_path, "ab") as log:   # O_APPEND: the truncated log is written from its start
+                self.proc = subprocess.Popen(
+                    [sys.executable, "-m", _MODULE, "--worker", str(os.getpid()), str(write_end)],
+                    stdin=subprocess.PIPE, stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
+                    pass_fds=(write_end,))
+        except BaseException:
+            os.close(read_end)
+            raise
+        finally:
+            os.close(write_end)
+        self.answers = read_end
+        self.runs = 0
+
+    def alive(self) -> bool:
+        return self.proc.poll() is None
+
+    def request(self, payload: str, timeout: float) -> tuple[str, int | None]:
+        """Run one request: ("done", None), ("timeout", None) or ("died", returncode)."""
+        self.runs += 1
+        try:
+            os.truncate(self.log_path, 0)
+        except OSError:
+            pass
+        try:
+            self.proc.stdin.write(payload.encode() + b"\n")
+            self.proc.stdin.flush()
+        except (BrokenPipeError, OSError):
+            return "died", self.proc.wait()
+        deadline = time.monotonic() + timeout
+        answer = b""
+        while not answer.endswith(b"\n"):
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return "timeout", None
+            ready, _, _ = select.select([self.answers], [], [], remaining)
+            if not ready:
+                continue
+            chunk = os.read(self.answers, 64)
+            if not chunk:                            # the worker's end closed: it died
+                return "died", self.proc.wait()
+            answer += chunk
+        return "done", None
+
+    def kill(self) -> None:
+        _kill_group(self.proc)
+        self.proc.wait()
+        for close in (self.proc.stdin.close, lambda: os.close(self.answers)):
+            try:
+                close()
+            except OSError:
+                pass
+        shutil.rmtree(self.scratch, ignore_errors=True)
+
+
 class _Children:
-    """The run processes a local executor has started, so they can all be killed on shutdown."""
+    """The worker processes an executor has started: idle ones wait for the next run, and all of
+    them are killed on shutdown."""
 
     def __init__(self):
         self._lock = threading.Lock()
-        self._live: set[subprocess.Popen] = set()
+        self._live: set[_Worker] = set()
+        self._idle: list[_Worker] = []
         self.stopping = False
+        self.started = 0            # workers started so far
 
-    def add(self, proc: subprocess.Popen) -> None:
+    def take(self) -> _Worker:
+        """An idle live worker, else a new one."""
         with self._lock:
-            self._live.add(proc)
+            while self._idle:
+                worker = self._idle.pop()
+                if worker.alive():
+                    return worker
+                self._live.discard(worker)
+                worker.kill()
+        worker = _Worker()
+        with self._lock:
+            self._live.add(worker)
+            self.started += 1
             if self.stopping:
-                _kill_group(proc)
+                _kill_group(worker.proc)
+        return worker
 
-    def discard(self, proc: subprocess.Popen) -> None:
+    def give_back(self, worker: _Worker) -> None:
+        """A worker whose run ended normally: kept for the next run unless it has made enough."""
         with self._lock:
-            self._live.discard(proc)
+            if not self.stopping and worker.alive() and worker.runs < RUNS_PER_WORKER:
+                self._idle.append(worker)
+                return
+        self.retire(worker)
+
+    def retire(self, worker: _Worker) -> None:
+        """Kill a worker (its run timed out or it died) so that a new one takes its place."""
+        with self._lock:
+            self._live.discard(worker)
+            if worker in self._idle:
+                self._idle.remove(worker)
+        worker.kill()
 
     def pids(self) -> list[int]:
         with self._lock:
-            return [p.pid for p in self._live]
+            return [w.proc.pid for w in self._live]
 
     def kill_all(self) -> None:
         with self._lock:
             self.stopping = True
-            for proc in list(self._live):
-                _kill_group(proc)
+            workers = list(self._live)
+            self._live.clear()
+            self._idle.clear()
+        for worker in workers:
+            worker.kill()
+
+
+#: The workers of runs executed without an executor's own pool (Dask tasks): kept for the
+#: lifetime of the process (the Dask worker), so its later tasks reuse them.
+_shared_children: _Children | None = None
+_shared_lock = threading.Lock()
+
+
+def _process_children() -> _Children:
+    global _shared_children
+    with _shared_lock:
+        if _shared_children is None:
+            _shared_children = _Children()
+        return _shared_children
 
 
 def _kill_group(proc: subprocess.Popen) -> None:
@@ -124,8 +237,8 @@ def _last_line(path: Path) -> str:
     return lines[-1][:300] if lines else ""
 
 
-def _attempt(spec: RunSpec, children: _Children | None) -> tuple[dict | None, str, int | None]:
-    """Run the child once: (result or None, error message, returncode)."""
+def _attempt(spec: RunSpec, children: _Children) -> tuple[dict | None, str, int | None]:
+    """Run the spec once in a worker: (result or None, error message, returncode of a dead worker)."""
     scratch = Path(tempfile.mkdtemp(prefix="igp2-sweep-"))
     try:
         if spec.artifacts:
@@ -136,47 +249,42 @@ def _attempt(spec: RunSpec, children: _Children | None) -> tuple[dict | None, st
         else:
             out_dir = scratch / "run"
         result_path = scratch / "result.json"
-        log_path = scratch / "output.txt"
-        payload = json.dumps({"spec": json.loads(spec.to_json()), "out_dir": str(out_dir), "parent": os.getpid()})
-        command = [sys.executable, "-m", "igp2_sumo.experiments.executors", payload, str(result_path)]
-        with open(log_path, "wb") as log:
-            proc = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=log, stderr=subprocess.STDOUT,
-                                    start_new_session=True)
-        if children is not None:
-            children.add(proc)
-        try:
-            try:
-                code = proc.wait(timeout=spec.timeout)
-            except subprocess.TimeoutExpired:
-                _kill_group(proc)
-                proc.wait()
-                return None, f"timed out after {spec.timeout:g} s (wall clock); the run was killed", None
-        finally:
-            if children is not None:
-                children.discard(proc)
+        payload = json.dumps({"spec": json.loads(spec.to_json()), "out_dir": str(out_dir),
+                              "result": str(result_path)})
+        worker = children.take()
+        status, code = worker.request(payload, spec.timeout)
+        if status == "timeout":
+            children.retire(worker)
+            return None, f"timed out after {spec.timeout:g} s (wall clock); the run was killed", None
+        detail = _last_line(worker.log_path) if status == "died" else ""
+        if status == "died":
+            children.retire(worker)
+        else:
+            children.give_back(worker)
         if result_path.exists():
             try:
                 return json.loads(result_path.read_text()), "", code
             except (OSError, ValueError) as exc:
                 return None, f"unreadable run result ({exc})", code
-        if code < 0:
-            detail = _last_line(log_path)
+        if code is not None and code < 0:
             return None, (f"the run process was killed by {_signal_name(-code)}"
                           + (f" ({detail})" if detail else "")), code
-        detail = _last_line(log_path) or "no output"
-        return None, f"the run process exited with code {code} without a result: {detail}", code
+        return None, f"the run process exited with code {code} without a result: {detail or 'no output'}", code
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
 
 
 def execute_run(spec: RunSpec, children: _Children | None = None) -> dict:
-    """Run `spec` in a fresh process and return its results.csv row (every column)."""
+    """Run `spec` in a worker process of `children` (else of this process's own pool) and return
+    its results.csv row (every column)."""
+    if children is None:
+        children = _process_children()
     started = time.perf_counter()
     retries = 0
     while True:
         result, message, code = _attempt(spec, children)
         killed = result is None and code == -signal.SIGKILL
-        if killed and retries < KILL_RETRIES and not (children is not None and children.stopping):
+        if killed and retries < KILL_RETRIES and not children.stopping:
             retries += 1
             print(f"igp2-sumo sweep: {spec.label()}: {message}; starting it again", file=sys.stderr, flush=True)
             continue
@@ -271,16 +379,26 @@ def _child_result(spec: RunSpec, out_dir: Path) -> dict:
                                     (f"{float(planning['max']):.6f}" if planning.get("max") else ""))}
 
 
-def _child_main(argv: list[str]) -> int:
-    """`python -m igp2_sumo.experiments.executors PAYLOAD RESULT`: one run, result JSON written atomically."""
-    payload, result_path = json.loads(argv[0]), Path(argv[1])
-    _watch_parent(int(payload.get("parent", os.getppid())))
-    spec = RunSpec.from_json(json.dumps(payload["spec"]))
-    result = _child_result(spec, Path(payload["out_dir"]))
-    tmp = result_path.with_name(result_path.name + ".tmp")
-    tmp.write_text(json.dumps(result))
-    tmp.replace(result_path)
-    return 0
+def _worker_main(parent: int, answer_fd: int) -> int:
+    """`python -m igp2_sumo.experiments.executors --worker PARENT FD`: runs requests from stdin one
+    after another until stdin closes; each result JSON is written atomically, then "done" on FD."""
+    from igp2_sumo.experiments import run
+
+    _watch_parent(parent)
+    run.keep_road_maps()
+    answers = os.fdopen(answer_fd, "wb", buffering=0)
+    while True:
+        line = sys.stdin.readline()
+        if not line:                 # the parent closed stdin or died
+            return 0
+        request = json.loads(line)
+        spec = RunSpec.from_json(json.dumps(request["spec"]))
+        result = _child_result(spec, Path(request["out_dir"]))
+        result_path = Path(request["result"])
+        tmp = result_path.with_name(result_path.name + ".tmp")
+        tmp.write_text(json.dumps(result))
+        tmp.replace(result_path)
+        answers.write(b"done\n")
 
 
 # -- executors -------------------------------------------------------------------------------
@@ -422,4 +540,6 @@ def execute_error_row(spec: RunSpec, message: str) -> dict:
 
 
 if __name__ == "__main__":
-    sys.exit(_child_main(sys.argv[1:]))
+    if sys.argv[1:2] != ["--worker"] or len(sys.argv) != 4:
+        sys.exit("usage: python -m igp2_sumo.experiments.executors --worker PARENT_PID ANSWER_FD (sweeps start it)")
+    sys.exit(_worker_main(int(sys.argv[2]), int(sys.argv[3])))

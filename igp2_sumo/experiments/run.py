@@ -129,6 +129,34 @@ def load_agent_factory(spec: str) -> AgentFactory:
 
 
 # -- helpers --------------------------------------------------------------------------------
+#: Road maps kept between the runs of one process, by (network path, mtime, size); None: not kept.
+_road_maps: dict | None = None
+#: How many road maps a process keeps (the least recently used goes first).
+KEPT_ROAD_MAPS = 8
+
+
+def keep_road_maps() -> None:
+    """Keep each loaded road map for later runs of this process (a sweep worker): a network file
+    that changes on disk (another mtime or size) is loaded again."""
+    global _road_maps
+    if _road_maps is None:
+        _road_maps = {}
+
+
+def load_road_map(net_file) -> RoadMap:
+    """The RoadMap of a SUMO network, from the process's cache when keep_road_maps() was called."""
+    if _road_maps is None:
+        return RoadMap.from_sumo(net_file)
+    path = Path(net_file).resolve()
+    stat = path.stat()
+    key = (str(path), stat.st_mtime_ns, stat.st_size)
+    road_map = _road_maps.pop(key, None) or RoadMap.from_sumo(net_file)
+    _road_maps[key] = road_map              # last: the most recently used
+    while len(_road_maps) > KEPT_ROAD_MAPS:
+        _road_maps.pop(next(iter(_road_maps)))
+    return road_map
+
+
 def _one_line(exc: BaseException) -> str:
     text = " ".join(str(exc).split())
     return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
@@ -166,7 +194,7 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
                             f"--planner {SUMO_DRIVER} (got --planner {planner})")
     try:
         check_inputs(config)
-        road_map = RoadMap.from_sumo(config.net_file)
+        road_map = load_road_map(config.net_file)
         scenario, trees = load_scenario(config.route_files, road_map, seed=seed, instance=instance,
                                         offset=bridge.instance_offset, speed_range=bridge.instance_speed)
     except (MapLoadError, InputFileError, ScenarioError) as exc:
