@@ -58,3 +58,37 @@ def test_consecutive_runs_in_one_worker_match_runs_each_in_its_own_process(tmp_p
         for table in ("steps.csv", "goals.csv"):
             assert (tmp_path / name / table).read_bytes() == (tmp_path / f"alone-{name}" / table).read_bytes(), \
                 (name, table)
+
+
+def test_runs_compute_only_the_outputs_somebody_keeps(tmp_path, capsys):
+    from igp2_sumo.cli import main
+    from igp2_sumo.experiments.sweep import load_experiment
+
+    def toml(name: str, extra: str) -> Path:
+        path = tmp_path / f"{name}.toml"
+        path.write_text(f'name = "{name}"\nconfigs = ["{REPO / "experiments" / "s2.sumocfg"}"]\n'
+                        f'planners = ["igp2"]\ninstances = [1]\nmax_time = {MAX_TIME:g}\n{extra}\n')
+        return path
+
+    plain = load_experiment(toml("plain", ""))
+    assert [s.outputs for s in plain.runs()] == [()]                      # no --artifacts: nobody keeps them
+    assert [s.outputs for s in plain.runs(artifacts=tmp_path)] == [("explanations", "sumo")]
+    # An experiment that names its outputs gets those, kept or not; here none, with artifacts.
+    lean = toml("lean", "outputs = []")
+    assert [s.outputs for s in load_experiment(lean).runs()] == [()]
+    assert main(["sweep", str(lean), "--out", str(tmp_path / "lean.csv"), "--artifacts", str(tmp_path / "la")]) == 0
+    assert main(["sweep", str(toml("full", "")), "--out", str(tmp_path / "full.csv"),
+                 "--artifacts", str(tmp_path / "fa")]) == 0
+    (lean_dir,), (full_dir,) = (tmp_path / "la").iterdir(), (tmp_path / "fa").iterdir()
+    for name in ("explanations.jsonl", "explanations.md", "fcd.xml", "tripinfo.xml"):
+        assert (full_dir / name).is_file() and not (lean_dir / name).exists(), name
+    for name in ("steps.csv", "goals.csv"):
+        assert (lean_dir / name).read_bytes() == (full_dir / name).read_bytes(), name
+    lean_row, full_row = (json.loads((d / "summary.json").read_text()) for d in (lean_dir, full_dir))
+    assert lean_row["outcome"] == full_row["outcome"] == "reached"
+    assert lean_row["steps"] == full_row["steps"] and lean_row["driving_time_s"] == full_row["driving_time_s"]
+    capsys.readouterr()
+    bad = toml("bad", 'outputs = ["fcd"]')
+    assert main(["sweep", str(bad), "--out", str(tmp_path / "bad.csv")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "bad.toml" in err and "unknown output 'fcd'" in err, err

@@ -28,6 +28,9 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Iterable, Iterator
 
+#: What a run may write besides its results row, summary, steps.csv and goals.csv: the
+#: explanations (explanations.jsonl/.md) and SUMO's own outputs (fcd.xml, tripinfo.xml).
+RUN_OUTPUTS = ("explanations", "sumo")
 #: Wall-clock limit [s] of one run unless the experiment or --timeout says otherwise.
 DEFAULT_TIMEOUT = 600.0
 #: How often a run whose process was SIGKILLed is started again.
@@ -58,6 +61,7 @@ class RunSpec:
     timeout: float = DEFAULT_TIMEOUT             # [s] wall-clock limit of the run process
     artifacts: str | None = None                 # folder for the run's files; None: a temp folder, removed
     agent_factory: str | None = None             # 'module:function' or 'file.py:function' (tests)
+    outputs: tuple[str, ...] = RUN_OUTPUTS       # of RUN_OUTPUTS, what the run computes and writes
 
     @property
     def key(self) -> tuple[str, str, str, str, str]:
@@ -75,6 +79,7 @@ class RunSpec:
     def from_json(cls, text: str) -> "RunSpec":
         data = json.loads(text)
         data["overrides"] = tuple(tuple(pair) for pair in data.get("overrides", ()))
+        data["outputs"] = tuple(data.get("outputs", RUN_OUTPUTS))
         return cls(**data)
 
 
@@ -353,7 +358,8 @@ def _child_result(spec: RunSpec, out_dir: Path) -> dict:
 
         summary = run_episode(spec.config_path, planner=spec.planner, seed=spec.seed, instance=spec.instance,
                               out_dir=out_dir, max_time=spec.max_time, overrides=dict(spec.overrides),
-                              agent_factory=factory).to_json()
+                              agent_factory=factory, explanations="explanations" in spec.outputs,
+                              sumo_outputs="sumo" in spec.outputs).to_json()
     except (RunInputError, ParameterError) as exc:
         message = str(exc)
     except Exception as exc:  # a bug outside the episode loop: still a row, never a lost run

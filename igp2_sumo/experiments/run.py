@@ -166,11 +166,12 @@ def _one_line(exc: BaseException) -> str:
 def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int | None = None,
                 out_dir=None, max_time: float | None = None, overrides: Mapping[str, str] | None = None,
                 agent_factory: AgentFactory | None = None, gui: bool = False, hooks=None,
-                explanations: bool = True) -> RunSummary:
+                explanations: bool = True, sumo_outputs: bool = True) -> RunSummary:
     """Run one episode of `planner` on a SUMO config and write its outputs (see module doc).
 
     `hooks` watch the run (igp2_sumo.experiments.run_hooks); the explanation writer is added
-    unless `explanations` is False.
+    unless `explanations` is False; SUMO writes fcd.xml and tripinfo.xml unless `sumo_outputs`
+    is False (a sweep that keeps no run files).
     """
     wall_start = time.perf_counter()
     if planner not in PLANNERS:
@@ -228,7 +229,8 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
     options = SessionOptions(seed=seed, step_length=bridge.step_length,
                              lane_change_duration=bridge.lane_change_duration,
                              end=end_of_run + 10.0, route_files=route_files,
-                             fcd_output=out / "fcd.xml", tripinfo_output=out / "tripinfo.xml",
+                             fcd_output=out / "fcd.xml" if sumo_outputs else None,
+                             tripinfo_output=out / "tripinfo.xml" if sumo_outputs else None,
                              log_file=out / "sumo.log", gui=gui)
     session = SumoSession(config, options)
     progress = EpisodeRecord()

@@ -25,13 +25,13 @@ from typing import Any, TextIO
 
 from tqdm import tqdm
 
-from igp2_sumo.experiments.executors import (DEFAULT_TIMEOUT, DaskExecutor, Executor, LocalExecutor, RunSpec,
-                                             check_scheduler_address)
+from igp2_sumo.experiments.executors import (DEFAULT_TIMEOUT, RUN_OUTPUTS, DaskExecutor, Executor, LocalExecutor,
+                                             RunSpec, check_scheduler_address)
 from igp2_sumo.experiments.results import ResultsError, ResultsFile, read_rows, row_key, run_dir_name
 
 #: Top-level keys of an experiment file.
 EXPERIMENT_KEYS = ("name", "description", "configs", "planners", "instances", "seeds", "max_time", "timeout",
-                   "overrides")
+                   "outputs", "overrides")
 
 
 class ExperimentError(Exception):
@@ -54,6 +54,7 @@ class Experiment:
     description: str = ""
     param_hash: str = ""
     scenarios: tuple[tuple[str, str], ...] = ()   # (config, scenario) where the file names the scenario
+    outputs: tuple[str, ...] | None = None    # of RUN_OUTPUTS; None: all with --artifacts, none without
 
     @property
     def folder(self) -> Path:
@@ -61,8 +62,12 @@ class Experiment:
 
     def runs(self, artifacts: Path | None = None, timeout: float | None = None,
              agent_factory: str | None = None) -> list[RunSpec]:
-        """Every run of the grid, instance-major (a partial sweep covers every cell evenly), no duplicates."""
+        """Every run of the grid, instance-major (a partial sweep covers every cell evenly), no duplicates.
+
+        Without `artifacts` the runs compute none of RUN_OUTPUTS (nobody keeps them) unless the
+        experiment's `outputs` names them."""
         specs: dict[tuple, RunSpec] = {}
+        outputs = self.outputs if self.outputs is not None else (RUN_OUTPUTS if artifacts is not None else ())
         labels = unique_scenario_names(self.configs, dict(self.scenarios))
         for instance in self.instances:
             for seed in self.seeds:
@@ -78,7 +83,7 @@ class Experiment:
                                        planner=planner, instance=instance, seed=seed, param_hash=self.param_hash,
                                        overrides=self.overrides, max_time=self.max_time,
                                        timeout=float(timeout if timeout is not None else self.timeout),
-                                       artifacts=folder, agent_factory=agent_factory)
+                                       artifacts=folder, agent_factory=agent_factory, outputs=outputs)
                         specs.setdefault(spec.key, spec)
         return list(specs.values())
 
@@ -252,6 +257,18 @@ def _positive(path: Path, key: str, value: Any) -> float | None:
     return float(value)
 
 
+def _outputs(path: Path, value: Any) -> tuple[str, ...] | None:
+    """The experiment's `outputs`: a list of RUN_OUTPUTS names (may be empty), or None when absent."""
+    if value is None:
+        return None
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise _fail(path, f"outputs: expected a list of {', '.join(map(repr, RUN_OUTPUTS))}, got {value!r}")
+    unknown = [v for v in value if v not in RUN_OUTPUTS]
+    if unknown:
+        raise _fail(path, f"outputs: unknown output {unknown[0]!r} (choose from {', '.join(RUN_OUTPUTS)})")
+    return tuple(dict.fromkeys(value))
+
+
 def load_experiment(path) -> Experiment:
     """Read and check an experiment file; ExperimentError names the file and the problem."""
     from igp2_sumo.experiments.run import PLANNERS
@@ -302,6 +319,7 @@ def load_experiment(path) -> Experiment:
     description = data.get("description", "")
     if not isinstance(description, str):
         raise _fail(path, "description: expected a string")
+    outputs = _outputs(path, data.get("outputs"))
     canonical = _canonical_overrides(path, overrides)
     configs, labels = _expand_configs(path, data["configs"])
     return Experiment(path=path, name=name.strip(), configs=configs, scenarios=labels,
@@ -309,7 +327,7 @@ def load_experiment(path) -> Experiment:
                       instances=_int_list(path, "instances", data.get("instances"), (0,)),
                       seeds=_int_list(path, "seeds", data.get("seeds"), (0,)),
                       overrides=tuple(overrides.items()), max_time=max_time, timeout=timeout,
-                      description=description, param_hash=parameter_hash(canonical, max_time))
+                      description=description, param_hash=parameter_hash(canonical, max_time), outputs=outputs)
 
 
 # -- progress --------------------------------------------------------------------------------
