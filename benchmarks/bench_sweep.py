@@ -15,8 +15,12 @@ path, this checkout's experiment files), twice:
 The rows of the two trees are compared on outcome, driving time and steps. Ratios are
 baseline / this tree, measured in the same invocation (the machine may be shared).
 
+`--growth N` instead sweeps S2 x cvel x instances 1..N/10 and 1..N with one worker (this
+tree only) and prints the peak memory of the worker process(es) after each: a worker whose
+memory grew from run to run would show a higher peak after N runs.
+
     python benchmarks/bench_sweep.py [--baseline REV|DIR] [--instances N] [--workers W]
-                                     [--town-max-time S] [--no-split]
+                                     [--town-max-time S] [--no-split] [--growth N]
 """
 
 from __future__ import annotations
@@ -164,6 +168,24 @@ def summary_line(group: str, name: str, s: Sweep) -> str:
             f"{s.peak_mib:8.0f} {s.workers_seen:6d} {errors:6d}")
 
 
+def growth(runs: int) -> int:
+    """Peak RSS of one worker after runs/10 and after `runs` consecutive runs (this tree)."""
+    with tempfile.TemporaryDirectory(prefix="bench-sweep-") as tmp:
+        tmp = Path(tmp)
+        print(f"S2 x cvel, --workers 1, this tree: peak RSS of the run/worker processes")
+        for n in (max(runs // 10, 1), runs):
+            folder = tmp / f"growth-{n}"
+            folder.mkdir()
+            toml = folder / "growth.toml"
+            toml.write_text(f'name = "growth"\nconfigs = ["{ROOT / "experiments" / "s2.sumocfg"}"]\n'
+                            f'planners = ["cvel"]\ninstances = {{start = 1, stop = {n + 1}}}\nmax_time = 30\n')
+            result = sweep(ROOT, toml, folder / "results.csv", 1, None)
+            walls = [float(r["wall_time_s"]) for r in result.rows]
+            print(f"{n:5d} runs: peak {result.peak_mib:6.0f} MiB over {result.workers_seen} process(es), "
+                  f"sweep {result.wall:6.1f} s, median run wall {statistics.median(walls):.2f} s", flush=True)
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--baseline", help="a git revision (or a folder holding an igp2_sumo package) to compare with")
@@ -171,7 +193,11 @@ def main() -> int:
     ap.add_argument("--workers", type=int, default=2, help="--workers of every sweep (default 2)")
     ap.add_argument("--town-max-time", type=float, default=30.0, help="--max-time [s] of the town runs (default 30)")
     ap.add_argument("--no-split", action="store_true", help="skip the --artifacts sweeps (no per-part split)")
+    ap.add_argument("--growth", type=int, default=None, metavar="N",
+                    help="only the memory check: S2 x cvel x N/10 and N instances, one worker")
     args = ap.parse_args()
+    if args.growth:
+        return growth(args.growth)
     with tempfile.TemporaryDirectory(prefix="bench-sweep-") as tmp:
         tmp = Path(tmp)
         trees = code_trees(args.baseline, tmp)
