@@ -92,3 +92,23 @@ def test_runs_compute_only_the_outputs_somebody_keeps(tmp_path, capsys):
     assert main(["sweep", str(bad), "--out", str(tmp_path / "bad.csv")]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "bad.toml" in err and "unknown output 'fcd'" in err, err
+
+
+def test_a_worker_keeps_a_road_map_until_its_network_file_changes(tmp_path, monkeypatch):
+    import os
+    import shutil
+
+    from igp2_sumo.experiments import run
+
+    monkeypatch.setattr(run, "_road_maps", None)
+    net = tmp_path / "s2.net.xml"
+    shutil.copy(REPO / "networks" / "s2" / "s2.net.xml", net)
+    assert run.load_road_map(net) is not run.load_road_map(net)      # not kept outside a worker
+    run.keep_road_maps()
+    first = run.load_road_map(net)
+    assert run.load_road_map(net) is first
+    stat = net.stat()
+    os.utime(net, ns=(stat.st_atime_ns, stat.st_mtime_ns + 1_000_000_000))   # the file was rewritten
+    again = run.load_road_map(net)
+    assert again is not first and run.load_road_map(net) is again
+    assert sorted(again.lanes) == sorted(first.lanes)

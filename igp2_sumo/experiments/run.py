@@ -150,7 +150,9 @@ def load_road_map(net_file) -> RoadMap:
     path = Path(net_file).resolve()
     stat = path.stat()
     key = (str(path), stat.st_mtime_ns, stat.st_size)
-    road_map = _road_maps.pop(key, None) or RoadMap.from_sumo(net_file)
+    road_map = _road_maps.pop(key, None)
+    if road_map is None:
+        road_map = RoadMap.from_sumo(net_file)
     _road_maps[key] = road_map              # last: the most recently used
     while len(_road_maps) > KEPT_ROAD_MAPS:
         _road_maps.pop(next(iter(_road_maps)))
