@@ -12,6 +12,7 @@ OOM kill or a lost worker), which the sweep would otherwise count as lost.
 
 from __future__ import annotations
 
+import atexit
 import json
 import os
 import select
@@ -217,6 +218,7 @@ def _process_children() -> _Children:
     with _shared_lock:
         if _shared_children is None:
             _shared_children = _Children()
+            atexit.register(_shared_children.kill_all)   # a Dask worker that ends removes its workers' files
         return _shared_children
 
 
