@@ -150,6 +150,36 @@ def checked_factory(factory: AgentFactory, spec: str) -> AgentFactory:
 
 
 # -- helpers --------------------------------------------------------------------------------
+#: Road maps kept between the runs of one process, by (network path, mtime, size); None: not kept.
+_road_maps: dict | None = None
+#: How many road maps a process keeps (the least recently used goes first).
+KEPT_ROAD_MAPS = 8
+
+
+def keep_road_maps() -> None:
+    """Keep each loaded road map for later runs of this process (a sweep worker): a network file
+    that changes on disk (another mtime or size) is loaded again."""
+    global _road_maps
+    if _road_maps is None:
+        _road_maps = {}
+
+
+def load_road_map(net_file) -> RoadMap:
+    """The RoadMap of a SUMO network, from the process's cache when keep_road_maps() was called."""
+    if _road_maps is None:
+        return RoadMap.from_sumo(net_file)
+    path = Path(net_file).resolve()
+    stat = path.stat()
+    key = (str(path), stat.st_mtime_ns, stat.st_size)
+    road_map = _road_maps.pop(key, None)
+    if road_map is None:
+        road_map = RoadMap.from_sumo(net_file)
+    _road_maps[key] = road_map              # last: the most recently used
+    while len(_road_maps) > KEPT_ROAD_MAPS:
+        _road_maps.pop(next(iter(_road_maps)))
+    return road_map
+
+
 def _one_line(exc: BaseException) -> str:
     text = " ".join(str(exc).split())
     return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
@@ -159,11 +189,12 @@ def _one_line(exc: BaseException) -> str:
 def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int | None = None,
                 out_dir=None, max_time: float | None = None, overrides: Mapping[str, str] | None = None,
                 agent_factory: AgentFactory | None = None, gui: bool = False, hooks=None,
-                explanations: bool = True) -> RunSummary:
+                explanations: bool = True, sumo_outputs: bool = True) -> RunSummary:
     """Run one episode of `planner` on a SUMO config and write its outputs (see module doc).
 
     `hooks` watch the run (igp2_sumo.experiments.run_hooks); the explanation writer is added
-    unless `explanations` is False.
+    unless `explanations` is False; SUMO writes fcd.xml and tripinfo.xml unless `sumo_outputs`
+    is False (a sweep that keeps no run files).
     """
     wall_start = time.perf_counter()
     if planner not in PLANNERS and not is_plugin_planner(planner):
@@ -188,7 +219,7 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
                             f"--planner {SUMO_DRIVER} (got --planner {planner})")
     try:
         check_inputs(config)
-        road_map = RoadMap.from_sumo(config.net_file)
+        road_map = load_road_map(config.net_file)
         scenario, trees = load_scenario(config.route_files, road_map, seed=seed, instance=instance,
                                         offset=bridge.instance_offset, speed_range=bridge.instance_speed)
     except (MapLoadError, InputFileError, ScenarioError) as exc:
@@ -225,7 +256,8 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
     options = SessionOptions(seed=seed, step_length=bridge.step_length,
                              lane_change_duration=bridge.lane_change_duration,
                              end=end_of_run + 10.0, route_files=route_files,
-                             fcd_output=out / "fcd.xml", tripinfo_output=out / "tripinfo.xml",
+                             fcd_output=out / "fcd.xml" if sumo_outputs else None,
+                             tripinfo_output=out / "tripinfo.xml" if sumo_outputs else None,
                              log_file=out / "sumo.log", gui=gui)
     session = SumoSession(config, options)
     progress = EpisodeRecord()

@@ -25,14 +25,14 @@ from typing import Any, TextIO
 
 from tqdm import tqdm
 
-from igp2_sumo.experiments.executors import (DEFAULT_TIMEOUT, DaskExecutor, Executor, LocalExecutor, RunSpec,
-                                             check_scheduler_address)
+from igp2_sumo.experiments.executors import (DEFAULT_TIMEOUT, RUN_OUTPUTS, DaskExecutor, Executor, LocalExecutor,
+                                             RunSpec, check_scheduler_address)
 from igp2_sumo.experiments.results import ResultsError, ResultsFile, read_rows, row_key, run_dir_name
 from igp2_sumo.planning.predictors import planner_label
 
 #: Top-level keys of an experiment file.
 EXPERIMENT_KEYS = ("name", "description", "configs", "planners", "instances", "seeds", "max_time", "timeout",
-                   "overrides")
+                   "outputs", "overrides")
 
 
 class ExperimentError(Exception):
@@ -56,6 +56,7 @@ class Experiment:
     param_hash: str = ""
     scenarios: tuple[tuple[str, str], ...] = ()   # (config, scenario) where the file names the scenario
     factories: tuple[tuple[str, str], ...] = ()   # (plugin planner as named, its factory with the file's path resolved)
+    outputs: tuple[str, ...] | None = None    # of RUN_OUTPUTS; None: all with --artifacts, none without
 
     @property
     def folder(self) -> Path:
@@ -63,8 +64,12 @@ class Experiment:
 
     def runs(self, artifacts: Path | None = None, timeout: float | None = None,
              agent_factory: str | None = None) -> list[RunSpec]:
-        """Every run of the grid, instance-major (a partial sweep covers every cell evenly), no duplicates."""
+        """Every run of the grid, instance-major (a partial sweep covers every cell evenly), no duplicates.
+
+        Without `artifacts` the runs compute none of RUN_OUTPUTS (nobody keeps them) unless the
+        experiment's `outputs` names them."""
         specs: dict[tuple, RunSpec] = {}
+        outputs = self.outputs if self.outputs is not None else (RUN_OUTPUTS if artifacts is not None else ())
         labels = unique_scenario_names(self.configs, dict(self.scenarios))
         factories = dict(self.factories)
         for instance in self.instances:
@@ -81,7 +86,8 @@ class Experiment:
                                        planner=planner, instance=instance, seed=seed, param_hash=self.param_hash,
                                        overrides=self.overrides, max_time=self.max_time,
                                        timeout=float(timeout if timeout is not None else self.timeout),
-                                       artifacts=folder, agent_factory=factories.get(planner, agent_factory))
+                                       artifacts=folder, agent_factory=factories.get(planner, agent_factory),
+                                       outputs=outputs)
                         specs.setdefault(spec.key, spec)
         return list(specs.values())
 
@@ -269,6 +275,18 @@ def _plugin_factory(path: Path, planner: str) -> str:
     return spec
 
 
+def _outputs(path: Path, value: Any) -> tuple[str, ...] | None:
+    """The experiment's `outputs`: a list of RUN_OUTPUTS names (may be empty), or None when absent."""
+    if value is None:
+        return None
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise _fail(path, f"outputs: expected a list of {', '.join(map(repr, RUN_OUTPUTS))}, got {value!r}")
+    unknown = [v for v in value if v not in RUN_OUTPUTS]
+    if unknown:
+        raise _fail(path, f"outputs: unknown output {unknown[0]!r} (choose from {', '.join(RUN_OUTPUTS)})")
+    return tuple(dict.fromkeys(value))
+
+
 def load_experiment(path) -> Experiment:
     """Read and check an experiment file; ExperimentError names the file and the problem."""
     path = Path(path)
@@ -331,6 +349,7 @@ def experiment_from_data(data: dict, path) -> Experiment:
     description = data.get("description", "")
     if not isinstance(description, str):
         raise _fail(path, "description: expected a string")
+    outputs = _outputs(path, data.get("outputs"))
     canonical = _canonical_overrides(path, overrides)
     configs, labels = _expand_configs(path, data["configs"])
     return Experiment(path=path, name=name.strip(), configs=configs, scenarios=labels,
@@ -339,7 +358,7 @@ def experiment_from_data(data: dict, path) -> Experiment:
                       seeds=_int_list(path, "seeds", data.get("seeds"), (0,)),
                       overrides=tuple(overrides.items()), max_time=max_time, timeout=timeout,
                       description=description, param_hash=parameter_hash(canonical, max_time),
-                      factories=tuple(factories.items()))
+                      factories=tuple(factories.items()), outputs=outputs)
 
 
 # -- progress --------------------------------------------------------------------------------
