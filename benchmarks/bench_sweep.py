@@ -172,7 +172,7 @@ def growth(runs: int) -> int:
     """Peak RSS of one worker after runs/10 and after `runs` consecutive runs (this tree)."""
     with tempfile.TemporaryDirectory(prefix="bench-sweep-") as tmp:
         tmp = Path(tmp)
-        print(f"S2 x cvel, --workers 1, this tree: peak RSS of the run/worker processes")
+        print("S2 x cvel, --workers 1, this tree: peak RSS of the run/worker processes")
         for n in (max(runs // 10, 1), runs):
             folder = tmp / f"growth-{n}"
             folder.mkdir()
