@@ -686,4 +686,3 @@ def test_the_reported_ego_path_leaves_the_executors_maneuvers_as_they_were(maps)
     without_path._planned_trajectory = lambda state, max_duration=20.0: None
     without_path.replan(frame)
     assert set(with_path._execution_context.maneuver_cache) == set(without_path._execution_context.maneuver_cache)
-    assert set(with_path._execution_context._monitors) == set(without_path._execution_context._monitors)

@@ -277,7 +277,8 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
                               _line_of_sight(bridge))
             progress = episode.record
             try:
-                _drive(episode, params, planner, seed, factory, steps_csv, goals_csv, run_hooks, out)
+                _drive(episode, params, planner, seed, factory, steps_csv, goals_csv, run_hooks, out,
+                       ego_path=explanations or bool(hooks))
             except (EpisodeError, AgentFactoryError) as exc:   # bad input SUMO's files reveal, a broken factory
                 start_error = RunInputError(str(exc))
                 progress.end("error", str(exc))
@@ -326,8 +327,9 @@ def _load_events(config_path: Path):
 
 
 def _drive(episode: Episode, params: RunParameters, planner: str, seed: int, factory: AgentFactory,
-           steps_csv: StepTable, goals_csv: GoalTable, hooks: RunHooks, out: Path) -> None:
-    """Insert the ego, create the agent (or release the ego to SUMO), start the hooks and run the episode."""
+           steps_csv: StepTable, goals_csv: GoalTable, hooks: RunHooks, out: Path, ego_path: bool = True) -> None:
+    """Insert the ego, create the agent (or release the ego to SUMO), start the hooks and run the episode
+    (`ego_path`: whether anything reads the planned ego path of the reports: explanations, the GUI)."""
     session, road_map, scenario = episode.session, episode.road_map, episode.scenario
     bridge = params.bridge
     released = planner == SUMO_DRIVER
@@ -336,6 +338,11 @@ def _drive(episode: Episode, params: RunParameters, planner: str, seed: int, fac
         return
     ego_id, goal = scenario.ego_id, scenario.goal
     agent = None if released else factory(planner, road_map, ego_state, goal, params, seed)
+    if not ego_path:
+        from igp2_sumo.planning import PlanningAgent
+
+        if isinstance(agent, PlanningAgent):
+            agent.report_ego_path = False
     hooks.on_start(RunContext(out, session.config.path, planner, seed, road_map, scenario, params, session,
                               session.sim, ego_id, goal, session.step_length, agent))
     traffic = _ego_ring_traffic(session.config.path, road_map, seed, scenario.instance)

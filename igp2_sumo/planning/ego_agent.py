@@ -85,6 +85,10 @@ class PlanningAgent:
             mcts_params = MCTSParams(**{**mcts_params.__dict__, "depth_limit_reward": "heuristic"})
         self.mcts = MCTS(mcts_params, self.params.control, self.params.reward)
         self.recogniser = recogniser
+        # Whether each report carries the ego's path along its plan (`ego_trajectory`), for the
+        # GUI and the explanations; a run that keeps neither turns it off (it costs a closed-loop
+        # simulation of the plan per planning step).
+        self.report_ego_path = True
         self.executor: MacroActionExecutor | None = None
         self.plan: tuple[MacroAction, ...] = ()
         self.last_plan_time: float | None = None
@@ -156,7 +160,7 @@ class PlanningAgent:
         return RecognisingReport(time=frame.time, goal_beliefs=self._beliefs(prediction),
                                  chosen_macro_action=result.action.name if result.action else "",
                                  planning_time=elapsed, plan=tuple(a.name for a in result.plan),
-                                 ego_trajectory=self._planned_trajectory(frame.ego),
+                                 ego_trajectory=self._planned_trajectory(frame.ego) if self.report_ego_path else None,
                                  searched=searched_actions(result), recognition_time=recognition_time,
                                  search_time=elapsed - recognition_time, recognition=dict(prediction.recognition))
 
@@ -167,10 +171,10 @@ class PlanningAgent:
             return None
         trajectory = None
         resume = self._resumable()       # a lane change under way carries on, as in the search
-        # A private context: maneuvers built from simulated states must not reach the executor's
-        # cache (keyed by rounded start states) nor its give-way monitors.
-        context = dataclasses.replace(self._execution_context, maneuver_cache=dict(self._execution_context.maneuver_cache),
-                                      _monitors={})
+        # A private maneuver cache: maneuvers built from simulated states must not reach the
+        # executor's (keyed by rounded start states). The give-way monitors are shared: a monitor
+        # is fixed once built and depends only on its connection.
+        context = dataclasses.replace(self._execution_context, maneuver_cache=dict(self._execution_context.maneuver_cache))
         for action in (self.executor.macro, *self.plan):
             try:
                 segment = simulate_macro(action, state, context, self.params.mcts.dt, goal=self.goal,
