@@ -188,3 +188,17 @@ def pytest_collection_modifyitems(items):
         return SLOW_MODULES.index(name) if name in SLOW_MODULES else len(SLOW_MODULES)
 
     items.sort(key=rank)   # stable: the order inside a module is kept
+
+
+def read_terminal(master: int) -> bytes:
+    """Everything a child process writes to the pseudo-terminal `master` until it closes its end."""
+    shown = bytearray()
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:          # EIO: the child closed its end
+            break
+        if not chunk:
+            break
+        shown.extend(chunk)
+    return bytes(shown)

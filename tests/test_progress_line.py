@@ -12,6 +12,8 @@ import sys
 import threading
 from pathlib import Path
 
+from conftest import read_terminal
+
 REPO = Path(__file__).resolve().parents[1]
 RUN = [sys.executable, "-m", "igp2_sumo.cli", "run", str(REPO / "experiments" / "s2.sumocfg"), "--planner", "cvel",
        "--no-explanations"]
@@ -25,14 +27,7 @@ def run_with_terminal_stderr(out: Path) -> tuple[int, str, str]:
     shown = bytearray()
 
     def read() -> None:
-        while True:
-            try:
-                chunk = os.read(master, 4096)
-            except OSError:      # EIO: the child closed its end
-                return
-            if not chunk:
-                return
-            shown.extend(chunk)
+        shown.extend(read_terminal(master))
 
     reader = threading.Thread(target=read, daemon=True)
     reader.start()

@@ -21,6 +21,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from conftest import read_terminal
 from igp2_sumo.cli import main
 from igp2_sumo.experiments.results import (KEY_COLUMNS, OUTCOME_COLUMNS, RESULT_COLUMNS, ResultsError,
                                            ResultsFile, format_row, read_rows, run_dir_name)
@@ -268,15 +269,7 @@ def test_the_progress_bar_moves_on_a_terminal_while_a_run_is_in_flight(tmp_path)
     fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 120, 0, 0))
     process = _slow_sweep(tmp_path, slave)
     os.close(slave)
-    output = b""
-    while True:
-        try:
-            chunk = os.read(master, 4096)
-        except OSError:          # EIO: the sweep closed the terminal
-            break
-        if not chunk:
-            break
-        output += chunk
+    output = read_terminal(master)
     os.close(master)
     assert process.wait(timeout=120) == 0
     frames = [f for f in output.decode(errors="replace").replace("\n", "\r").split("\r") if " done, " in f]
