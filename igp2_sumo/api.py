@@ -154,7 +154,7 @@ class SweepOutcome:
 def sweep(experiment: str | os.PathLike | Mapping[str, Any], workers: int | None = None,
           out: str | os.PathLike | None = None, artifacts: str | os.PathLike | None = None,
           timeout: float | None = None, progress: bool = False) -> SweepOutcome:
-    """Run an experiment's grid as `igp2-sumo sweep` does; each run is its own process.
+    """Run an experiment's grid as `igp2-sumo sweep` does, in worker processes that stay up.
 
     `experiment`: an experiment TOML file, or a dict with the same keys (configs relative to
     the current folder; `name` defaults to "experiment").

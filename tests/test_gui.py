@@ -275,3 +275,13 @@ def test_gui_draws_the_hidden_vehicle_grey(display, tmp_path):
         grey[png.name.split("_t")[1][:5]] = share(image, UNSEEN_COLOUR[:3]) * image.shape[0] * image.shape[1]
     assert grey["001.0"] > 30 and grey["002.0"] > 30, grey      # V1 changes lanes, hidden
     assert grey["000.0"] < 5 and grey["004.0"] < 5, grey        # V1 seen
+
+
+def test_replaying_a_sweep_run_without_sumo_outputs_says_how_to_get_them(tmp_path):
+    # A sweep whose experiment leaves "sumo" out of `outputs` keeps summary.json but no fcd.xml.
+    (tmp_path / "summary.json").write_text(json.dumps({"outcome": "reached"}))
+    result = subprocess.run([sys.executable, "-m", "igp2_sumo.cli", "gui", str(tmp_path)],
+                            capture_output=True, text=True, timeout=60, cwd=REPO)
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and str(tmp_path) in lines[0] and "outputs" in lines[0], result.stderr

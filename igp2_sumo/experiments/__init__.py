@@ -3,6 +3,8 @@
 Modules:
 - parameters: run parameters as nested frozen dataclasses and `--set` overrides
 - run: one episode, the ego agent driving in SUMO until it ends
+- run_inputs: checks of a run's inputs before SUMO starts (seeds, routes, departure times)
+- progress_line: the progress line `igp2-sumo run` redraws on a terminal
 - run_hooks: objects that watch an episode (explanations, GUI overlays, screenshots)
 - outputs: the files one run writes (summary.json, steps.csv, goals.csv)
 - explanations: explanations of every prediction and decision, per planning step

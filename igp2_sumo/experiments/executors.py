@@ -308,7 +308,7 @@ def execute_run(spec: RunSpec, children: _Children | None = None) -> dict:
 
 
 # -- the child process -----------------------------------------------------------------------
-class _TimedAgent:
+class TimedAgent:
     """Wraps an agent to collect the planning time [s] of every planning step it reports."""
 
     def __init__(self, agent, times: list[float]):
@@ -324,6 +324,11 @@ class _TimedAgent:
 
     def __getattr__(self, name):
         return getattr(self._agent, name)
+
+    @property
+    def wrapped(self):
+        """The agent this one times."""
+        return self._agent
 
 
 def _watch_parent(parent: int) -> None:
@@ -356,7 +361,7 @@ def _child_result(spec: RunSpec, out_dir: Path) -> dict:
         inner = load_agent_factory(spec.agent_factory) if spec.agent_factory else default_agent_factory()
 
         def factory(*args, **kwargs):
-            return _TimedAgent(inner(*args, **kwargs), times)
+            return TimedAgent(inner(*args, **kwargs), times)
 
         summary = run_episode(spec.config_path, planner=spec.planner, seed=spec.seed, instance=spec.instance,
                               out_dir=out_dir, max_time=spec.max_time, overrides=dict(spec.overrides),

@@ -31,6 +31,7 @@ from igp2_sumo.experiments.outputs import (GOAL_COLUMNS, STEP_COLUMNS, GoalTable
                                            timing_stats, write_json)
 from igp2_sumo.experiments.parameters import (ParameterError, RunParameters, apply_overrides, as_dict,
                                               default_run_parameters)
+from igp2_sumo.experiments.progress_line import ProgressLine
 from igp2_sumo.experiments.rolling_goal import RollingGoal
 from igp2_sumo.experiments.run_hooks import RunContext, RunHooks, default_hooks
 from igp2_sumo.experiments.run_inputs import late_departure, non_negative_integer, route_gap
@@ -278,7 +279,7 @@ def run_episode(config_path, planner: str = "igp2", seed: int = 0, instance: int
             progress = episode.record
             try:
                 _drive(episode, params, planner, seed, factory, steps_csv, goals_csv, run_hooks, out,
-                       ego_path=explanations or bool(hooks))
+                       ego_path=explanations or any(not isinstance(h, ProgressLine) for h in hooks or ()))
             except (EpisodeError, AgentFactoryError) as exc:   # bad input SUMO's files reveal, a broken factory
                 start_error = RunInputError(str(exc))
                 progress.end("error", str(exc))
@@ -339,10 +340,12 @@ def _drive(episode: Episode, params: RunParameters, planner: str, seed: int, fac
     ego_id, goal = scenario.ego_id, scenario.goal
     agent = None if released else factory(planner, road_map, ego_state, goal, params, seed)
     if not ego_path:
+        from igp2_sumo.experiments.executors import TimedAgent
         from igp2_sumo.planning import PlanningAgent
 
-        if isinstance(agent, PlanningAgent):
-            agent.report_ego_path = False
+        planning = agent.wrapped if isinstance(agent, TimedAgent) else agent
+        if isinstance(planning, PlanningAgent):
+            planning.report_ego_path = False
     hooks.on_start(RunContext(out, session.config.path, planner, seed, road_map, scenario, params, session,
                               session.sim, ego_id, goal, session.step_length, agent))
     traffic = _ego_ring_traffic(session.config.path, road_map, seed, scenario.instance)

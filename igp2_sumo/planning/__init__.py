@@ -6,6 +6,7 @@ Modules:
 - segment_reuse: reusing a simulated segment across samples that could not have changed it
 - collision: the first box overlap along a rollout and which collisions are the ego's
 - ego_agent: the ego driver: predict, plan at 1 Hz, execute in closed loop in between
+- report: a planning step's report with its goal recognition results, for explanations and the GUI
 """
 
 from __future__ import annotations

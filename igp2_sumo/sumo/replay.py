@@ -195,6 +195,9 @@ def replay_run(run_dir, delay: float | None = None, screenshots=None, quit_on_en
     run_dir = Path(run_dir)
     fcd = run_dir / "fcd.xml"
     if not fcd.exists():
+        if (run_dir / "summary.json").exists():
+            raise GuiError(f"{run_dir}: the run was made without SUMO's outputs (no fcd.xml); rerun it with "
+                           f"`igp2-sumo run`, or in a sweep with \"sumo\" in the experiment's `outputs`")
         raise GuiError(f"{run_dir}: no fcd.xml (not a run folder, or the run did not start)")
     files = _run_files(run_dir)
     steps = read_fcd(fcd)
