@@ -166,6 +166,23 @@ def _set_goal(agent, goal) -> None:
         setter(goal)
 
 
+class HeldSince:
+    """Since when [s] a condition has held without a break, for end rules that fire once it has
+    held for a while (off the road, standing still)."""
+
+    def __init__(self):
+        self.since: float | None = None
+
+    def held(self, holds: bool, now: float, duration: float) -> bool:
+        """Record whether the condition holds at `now` [s]; True once it has for `duration` [s]."""
+        if not holds:
+            self.since = None
+            return False
+        if self.since is None:
+            self.since = now
+        return now - self.since >= duration - 1e-9
+
+
 class Episode:
     """The ego's episode in `session` (started): insert it, then `drive` it with an agent or
     `release` it to SUMO; `record` says how it went."""
@@ -188,8 +205,8 @@ class Episode:
         self.controller = EgoController(self.sim, road_map, self.ego_id, session.exceptions)
         self.observer: Observer | None = None
         self.now = 0.0
-        self._off_road_since: float | None = None
-        self._standing_since: float | None = None
+        self._off_road = HeldSince()
+        self._standing = HeldSince()
 
     def _events_step(self) -> None:
         if self.events is not None:
@@ -365,22 +382,15 @@ class Episode:
         # SUMO keeps the ego on a lane while it is within about half a lane width of one, so
         # the map is only asked when SUMO has taken the ego off the network
         sumo_lane = observer.ego_sample.lane_id if observer.ego_sample is not None else ""
-        if not sumo_lane and not road_map.on_road(ego_state.position, rules.off_road_margin):
-            self._off_road_since = now if self._off_road_since is None else self._off_road_since
-            if now - self._off_road_since >= rules.off_road_time - 1e-9:
-                record.end("off_route", f"the ego left the road at t={self._off_road_since:.2f} s "
-                                        f"({ego_state.x:.1f}, {ego_state.y:.1f})")
-                return True
-        else:
-            self._off_road_since = None
-        if ego_state.speed < rules.stuck_speed:
-            self._standing_since = now if self._standing_since is None else self._standing_since
-            if now - self._standing_since >= rules.stuck_time - 1e-9:
-                record.end("stuck", f"the ego stood still for {rules.stuck_time:g} s "
-                                    f"from t={self._standing_since:.1f} s")
-                return True
-        else:
-            self._standing_since = None
+        off_road = not sumo_lane and not road_map.on_road(ego_state.position, rules.off_road_margin)
+        if self._off_road.held(off_road, now, rules.off_road_time):
+            record.end("off_route", f"the ego left the road at t={self._off_road.since:.2f} s "
+                                    f"({ego_state.x:.1f}, {ego_state.y:.1f})")
+            return True
+        if self._standing.held(ego_state.speed < rules.stuck_speed, now, rules.stuck_time):
+            record.end("stuck", f"the ego stood still for {rules.stuck_time:g} s "
+                                f"from t={self._standing.since:.1f} s")
+            return True
         if now >= rules.end_of_run - 1e-9:
             record.end("timeout", f"time limit reached at t={now:.1f} s")
             return True
